@@ -1,0 +1,37 @@
+cmake_minimum_required(VERSION 3.25)
+project(enskog VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(ENSKOG_BUILD_TESTS "Build the test suite" ON)
+option(ENSKOG_BUILD_BENCH "Build the benchmarks" ON)
+
+find_package(OpenMP REQUIRED COMPONENTS CXX)
+find_package(fmt REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(TOMLPP REQUIRED IMPORTED_TARGET tomlplusplus)
+
+# The code version recorded in every summary.json.
+execute_process(COMMAND git describe --always --dirty --tags
+                WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} OUTPUT_VARIABLE ENSKOG_GIT_VERSION
+                OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+if(NOT ENSKOG_GIT_VERSION)
+  set(ENSKOG_GIT_VERSION "unknown")
+endif()
+configure_file(src/enskog/core/version.hpp.in ${CMAKE_BINARY_DIR}/generated/enskog/core/version.hpp @ONLY)
+
+add_subdirectory(src)
+add_subdirectory(apps/enskog)
+
+if(ENSKOG_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(ENSKOG_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,56 @@
+// `enskog run CONFIG.toml [--set key=value ...] [--out DIR] [--force]`
+#include <fmt/format.h>
+#include <memory>
+#include <unistd.h>
+
+#include "commands.hpp"
+#include "enskog/app/run_simulation.hpp"
+#include "enskog/io/run_config.hpp"
+
+namespace enskog::cli {
+
+namespace {
+
+struct RunArgs {
+  std::string config;
+  std::vector<std::string> overrides;
+  std::string out;
+  bool force = false;
+  bool quiet = false;
+};
+
+}  // namespace
+
+Action add_run_command(CLI::App& app) {
+  auto args = std::make_shared<RunArgs>();
+  auto* cmd = app.add_subcommand("run", "Run one soft-sphere simulation from a TOML config");
+  cmd->add_option("config", args->config, "Config file (TOML), see examples/")->required();
+  cmd->add_option("--set", args->overrides, "Override a key: --set system.phi=0.3 (repeatable)");
+  cmd->add_option("--out", args->out, "Output directory (default: out/<config name>)");
+  cmd->add_flag("--force", args->force, "Write into a non-empty output directory");
+  cmd->add_flag("--quiet", args->quiet, "No progress line");
+  return [cmd, args]() -> int {
+    if (!cmd->parsed()) return -1;
+    const RunConfig config = load_run_config(args->config, args->overrides);
+    RunOptions options;
+    options.out_dir = args->out.empty() ? std::filesystem::path("out") / std::filesystem::path(args->config).stem()
+                                        : std::filesystem::path(args->out);
+    options.force = args->force;
+    options.progress = !args->quiet && ::isatty(STDERR_FILENO) != 0;
+    const auto summary = run_simulation(config, options);
+    const auto& y = summary["y"];
+    const auto& yc = summary["y_cohesive"];
+    const auto& t = summary["T"];
+    fmt::print("N = {}, phi = {}, e = {}, K = {}, A = {}, drive = {}\n", config.system.n_particles, config.system.phi,
+               config.contact.restitution, config.contact.stiffness, config.contact.hamaker, config.drive.kind);
+    fmt::print("y  = {:.5f} +- {:.5f}   (block {} samples)\n", y["mean"].get<double>(), y["stderr"].get<double>(),
+               y["block_length_samples"].get<std::size_t>());
+    fmt::print("y3 = {:.3e} +- {:.1e}   (cohesive part)\n", yc["mean"].get<double>(), yc["stderr"].get<double>());
+    fmt::print("T  = {:.5f} +- {:.5f}\n", t["mean"].get<double>(), t["stderr"].get<double>());
+    fmt::print("{:.3g} particle-steps/s; output in {}\n",
+               summary["performance"]["particle_steps_per_second"].get<double>(), options.out_dir.string());
+    return 0;
+  };
+}
+
+}  // namespace enskog::cli

@@ -1,0 +1,14 @@
+// Subcommand registration: each add_*_command adds its options to the app and returns
+// the action to run if that subcommand was chosen (a no-op returning -1 otherwise).
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <functional>
+
+namespace enskog::cli {
+
+using Action = std::function<int()>;
+
+Action add_run_command(CLI::App& app);
+
+}  // namespace enskog::cli

@@ -1,0 +1,29 @@
+// enskog: the command-line front end. Each subcommand lives in its own file
+// (cmd_*.cpp) and registers itself here; this file only dispatches and reports errors.
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+
+#include "commands.hpp"
+#include "enskog/core/error.hpp"
+#include "enskog/core/version.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"enskog: granular-gas particle simulations turned into kinetic-theory closures"};
+  app.set_version_flag("--version", std::string(enskog::version) + " (" + enskog::git_version + ")");
+  app.require_subcommand(1);
+  auto run = enskog::cli::add_run_command(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  }
+  try {
+    return run();
+  } catch (const enskog::Error& e) {
+    fmt::print(stderr, "enskog: error: {}\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "enskog: internal error: {}\n", e.what());
+    return 3;
+  }
+}

@@ -1,0 +1,5 @@
+file(GLOB_RECURSE ENSKOG_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/enskog/*.cpp)
+add_library(enskog_lib STATIC ${ENSKOG_SOURCES})
+target_include_directories(enskog_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/generated)
+target_link_libraries(enskog_lib PUBLIC OpenMP::OpenMP_CXX fmt::fmt nlohmann_json::nlohmann_json PkgConfig::TOMLPP)
+target_compile_options(enskog_lib PRIVATE -Wall -Wextra -Wpedantic)

@@ -1,0 +1,25 @@
+// One `enskog run`: builds the system, engine, driver and observers from a validated
+// RunConfig, runs equilibration and measurement, and writes the output directory
+// (config.toml, timeseries.csv, summary.json, histograms, rdf.csv).
+#pragma once
+
+#include <filesystem>
+#include <nlohmann/json.hpp>
+
+#include "enskog/io/run_config.hpp"
+
+namespace enskog {
+
+struct RunOptions {
+  std::filesystem::path out_dir = "out";
+  bool force = false;     // allow a non-empty output directory
+  bool progress = false;  // print a progress line to stderr
+};
+
+// Returns the summary that was written to out_dir/summary.json.
+nlohmann::json run_simulation(const RunConfig& config, const RunOptions& options);
+
+// Checks that dir is empty (or absent) unless force, and writable; creates it.
+void prepare_output_directory(const std::filesystem::path& dir, bool force);
+
+}  // namespace enskog

@@ -1,0 +1,26 @@
+// A driver keeps a granular gas at its target temperature by acting on the velocities
+// at the end of every time step (eqs 24-26). Drivers are selected by name through the
+// registry (drive/registry.hpp); a new driver is a new file plus one registration line.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "enskog/core/system.hpp"
+
+namespace enskog {
+
+class Driver {
+ public:
+  virtual ~Driver() = default;
+  // Called after the second half kick; kinetic_energy is that of the velocities now.
+  virtual void apply(System& system, double dt, double kinetic_energy) = 0;
+  // Called once when the measured part of the run begins (tuning drivers freeze here).
+  virtual void end_equilibration() {}
+  // Name and parameters (as used, after any tuning) for summary.json.
+  [[nodiscard]] virtual nlohmann::json describe() const = 0;
+};
+
+}  // namespace enskog

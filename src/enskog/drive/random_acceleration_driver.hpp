@@ -1,0 +1,44 @@
+// Random acceleration (eq 26): every step each particle gets v += a R u dt with R
+// uniform in (-1, 1) and u a random unit vector; the total momentum the kicks add is
+// removed. The paper does not say how a is chosen. If no amplitude is given, it is
+// tuned during equilibration so that the mean T settles at the target (the energy
+// input scales as a^2 and the collisional loss as T^(3/2), hence a ~ T^(3/4)), and
+// held fixed while measuring.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+
+#include "enskog/core/rng.hpp"
+#include "enskog/drive/driver.hpp"
+
+namespace enskog {
+
+struct RandomAccelerationSettings {
+  double temperature = 1.0;
+  std::optional<double> amplitude;  // fixed a; tuned when absent
+  double initial_amplitude = 1.0;   // starting guess for tuning
+  std::uint64_t tune_window = 2000; // steps averaged per tuning update
+  std::uint64_t seed = 0;
+};
+
+class RandomAccelerationDriver final : public Driver {
+ public:
+  explicit RandomAccelerationDriver(const RandomAccelerationSettings& settings);
+
+  void apply(System& system, double dt, double kinetic_energy) override;
+  void end_equilibration() override { tuning_ = false; }
+  [[nodiscard]] nlohmann::json describe() const override;
+  [[nodiscard]] double amplitude() const { return amplitude_; }
+
+ private:
+  RandomAccelerationSettings settings_;
+  double amplitude_;
+  bool tuning_;
+  Rng rng_;
+  double window_sum_ = 0.0;
+  std::uint64_t window_steps_ = 0;
+  std::uint64_t updates_ = 0;
+};
+
+}  // namespace enskog

@@ -1,0 +1,34 @@
+// Velocity rescaling at the end of every step (eqs 24-25): v = L v0 with
+// L = sqrt(3 N T / (2 E_k0)), so the temperature is exactly the target after each step.
+#pragma once
+
+#include <cmath>
+
+#include "enskog/drive/driver.hpp"
+
+namespace enskog {
+
+class RescaleDriver final : public Driver {
+ public:
+  explicit RescaleDriver(double temperature) : temperature_(temperature) {}
+
+  void apply(System& system, double /*dt*/, double kinetic_energy) override {
+    if (kinetic_energy <= 0.0) return;
+    const double factor =
+        std::sqrt(1.5 * static_cast<double>(system.size()) * temperature_ / kinetic_energy);
+    auto& p = system.particles;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      p.vx[i] *= factor;
+      p.vy[i] *= factor;
+      p.vz[i] *= factor;
+    }
+  }
+  [[nodiscard]] nlohmann::json describe() const override {
+    return {{"kind", "rescale"}, {"temperature", temperature_}, {"interval_steps", 1}};
+  }
+
+ private:
+  double temperature_;
+};
+
+}  // namespace enskog

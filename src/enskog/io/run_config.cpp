@@ -1,0 +1,328 @@
+#include "enskog/io/run_config.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+#include <sstream>
+
+#include "enskog/contact/spring_dashpot.hpp"
+#include "enskog/core/error.hpp"
+#include "enskog/core/system.hpp"
+#include "enskog/core/units.hpp"
+#include "enskog/init/initial_state.hpp"
+#include "enskog/init/random_packing.hpp"
+#include "enskog/neighbor/verlet_list.hpp"
+
+namespace enskog {
+
+namespace {
+
+std::string render(const toml::node& node) {
+  std::ostringstream s;
+  if (const auto* str = node.as_string()) {
+    s << '"' << str->get() << '"';
+  } else {
+    node.visit([&](const auto& v) { s << v; });
+  }
+  return s.str();
+}
+
+std::string render(double v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
+
+// Reads typed keys from the config tables and remembers which it knows, so that
+// anything left over is reported as unknown.
+class KeyReader {
+ public:
+  explicit KeyReader(const toml::table& root) : root_(root) {}
+
+  void read(const std::string& key, double& out) {
+    if (const auto* node = find(key)) {
+      if (const auto v = node->value<double>(); v && (node->is_floating_point() || node->is_integer())) {
+        out = *v;
+      } else {
+        throw Error(key, render(*node), "must be a number");
+      }
+    }
+  }
+  void read(const std::string& key, std::optional<double>& out) {
+    if (find(key) != nullptr) {
+      double v = 0.0;
+      read(key, v);
+      out = v;
+    }
+  }
+  void read(const std::string& key, std::int64_t& out) {
+    if (const auto* node = find(key)) {
+      if (node->is_integer()) {
+        out = node->as_integer()->get();
+      } else if (const auto* f = node->as_floating_point();
+                 f != nullptr && std::isfinite(f->get()) && std::trunc(f->get()) == f->get() &&
+                 std::fabs(f->get()) < 9.0e15) {
+        out = static_cast<std::int64_t>(f->get());  // 1e5 is an integer too
+      } else {
+        throw Error(key, render(*node), "must be an integer");
+      }
+    }
+  }
+  void read(const std::string& key, std::uint64_t& out) {
+    std::int64_t v = static_cast<std::int64_t>(out);
+    read(key, v);
+    if (v < 0) throw Error(key, std::to_string(v), "must be >= 0");
+    out = static_cast<std::uint64_t>(v);
+  }
+  void read(const std::string& key, std::string& out) {
+    if (const auto* node = find(key)) {
+      if (!node->is_string()) throw Error(key, render(*node), "must be a string");
+      out = node->as_string()->get();
+    }
+  }
+  void read(const std::string& key, bool& out) {
+    if (const auto* node = find(key)) {
+      if (!node->is_boolean()) throw Error(key, render(*node), "must be true or false");
+      out = node->as_boolean()->get();
+    }
+  }
+  void read(const std::string& key, std::vector<double>& out) {
+    if (const auto* node = find(key)) {
+      const auto* arr = node->as_array();
+      if (arr == nullptr) throw Error(key, render(*node), "must be an array of numbers");
+      out.clear();
+      for (const auto& item : *arr) {
+        const auto v = item.value<double>();
+        if (!v || !(item.is_floating_point() || item.is_integer())) throw Error(key, render(*node), "must be an array of numbers");
+        out.push_back(*v);
+      }
+    }
+  }
+
+  [[nodiscard]] bool has(const std::string& key) const { return root_.at_path(key).node() != nullptr; }
+
+  void reject_unknown() const {
+    for (const auto& [section, node] : root_) {
+      const std::string s(section.str());
+      if (!sections_.contains(s)) {
+        throw Error("unknown section [" + s + "] (allowed: [system], [contact], [drive], [run], [measure])");
+      }
+      const auto* table = node.as_table();
+      if (table == nullptr) throw Error(s, render(node), "must be a table [" + s + "]");
+      for (const auto& [key, value] : *table) {
+        const std::string full = s + "." + std::string(key.str());
+        if (!known_.contains(full)) {
+          std::string allowed;
+          for (const auto& k : known_) {
+            if (k.rfind(s + ".", 0) == 0) allowed += (allowed.empty() ? "" : ", ") + k.substr(s.size() + 1);
+          }
+          throw Error("unknown key '" + full + "' (allowed in [" + s + "]: " + allowed + ")");
+        }
+      }
+    }
+  }
+
+ private:
+  const toml::node* find(const std::string& key) {
+    known_.insert(key);
+    sections_.insert(key.substr(0, key.find('.')));
+    return root_.at_path(key).node();
+  }
+
+  const toml::table& root_;
+  std::set<std::string> known_;
+  std::set<std::string> sections_;
+};
+
+void apply_override(toml::table& root, const std::string& assignment) {
+  const auto eq = assignment.find('=');
+  const auto dot = assignment.find('.');
+  if (eq == std::string::npos || dot == std::string::npos || dot > eq || dot == 0 || dot + 1 == eq) {
+    throw Error("--set '" + assignment + "': expected section.key=value, e.g. --set system.phi=0.3");
+  }
+  const std::string section = assignment.substr(0, dot);
+  const std::string key = assignment.substr(dot + 1, eq - dot - 1);
+  const std::string text = assignment.substr(eq + 1);
+  if (!root.contains(section)) root.insert(section, toml::table{});
+  auto* table = root[section].as_table();
+  if (table == nullptr) throw Error("--set '" + assignment + "': [" + section + "] is not a table");
+  // A value that is valid TOML keeps its type (0.3, 100, true, [1, 2]); else it is a string.
+  try {
+    toml::table parsed = toml::parse("v = " + text);
+    table->insert_or_assign(key, *parsed.get("v"));
+  } catch (const toml::parse_error&) {
+    table->insert_or_assign(key, text);
+  }
+}
+
+void require(bool ok, const std::string& key, const std::string& value, const std::string& allowed) {
+  if (!ok) throw Error(key, value, allowed);
+}
+
+template <class T>
+bool one_of(const std::string& v, const T& names) {
+  return std::find(names.begin(), names.end(), v) != names.end();
+}
+
+std::string quoted_list(const std::vector<std::string>& names) {
+  std::string s;
+  for (const auto& n : names) s += (s.empty() ? "\"" : ", \"") + n + "\"";
+  return s;
+}
+
+void validate(const RunConfig& c, const KeyReader& keys) {
+  const auto& sys = c.system;
+  const auto& con = c.contact;
+  const auto& drv = c.drive;
+  const auto& run = c.run;
+  const auto& mea = c.measure;
+  constexpr std::int64_t max_particles = std::int64_t{1} << (32 - VerletList::shift_bits);
+  require(sys.n_particles >= 2 && sys.n_particles <= max_particles, "system.n_particles", std::to_string(sys.n_particles),
+          "must be in [2, " + std::to_string(max_particles) + "]");
+  require(sys.phi > 0.0 && sys.phi < 0.74, "system.phi", render(sys.phi), "must be in (0, 0.74) (FCC close packing is 0.7405)");
+  require(one_of(sys.init, init_names()), "system.init", "\"" + sys.init + "\"", "must be one of " + quoted_list(init_names()));
+  if (sys.init == "fcc") {
+    require(is_fcc_count(static_cast<std::size_t>(sys.n_particles)), "system.n_particles", std::to_string(sys.n_particles),
+            "an FCC start needs N = 4 c^3 (32, 108, 256, 500, 864, 2048, 4000, 32000, ...)");
+  }
+  if (sys.init == "random") {
+    require(sys.phi <= max_random_packing_fraction, "system.phi", render(sys.phi), "a random start allows phi in (0, 0.60]");
+  }
+  require(std::isfinite(con.stiffness) && con.stiffness > 0.0, "contact.stiffness", render(con.stiffness), "must be > 0");
+  require(con.restitution > 0.0 && con.restitution <= 1.0, "contact.restitution", render(con.restitution), "must be in (0, 1]");
+  require(std::isfinite(con.hamaker) && con.hamaker >= 0.0, "contact.hamaker", render(con.hamaker), "must be >= 0");
+  require(std::isfinite(con.z0) && con.z0 > 0.0 && con.z0 < 0.01 * units::diameter, "contact.z0", render(con.z0),
+          "must be in (0, 0.02) (0.01 d)");
+  require(std::isfinite(con.cohesion_range) && con.cohesion_range > con.z0 && con.cohesion_range <= units::diameter,
+          "contact.cohesion_range", render(con.cohesion_range), "must be in (contact.z0, 2] (at most d)");
+  require(one_of(drv.kind, driver_names()), "drive.kind", "\"" + drv.kind + "\"", "must be one of " + quoted_list(driver_names()));
+  require(std::isfinite(drv.temperature) && drv.temperature > 0.0, "drive.temperature", render(drv.temperature), "must be > 0");
+  if (keys.has("drive.amplitude")) {
+    require(drv.kind == "random_acceleration", "drive.amplitude", render(*drv.amplitude),
+            "only applies to drive.kind = \"random_acceleration\"");
+    require(std::isfinite(*drv.amplitude) && *drv.amplitude > 0.0, "drive.amplitude", render(*drv.amplitude), "must be > 0");
+  }
+  if (keys.has("drive.tune_window")) {
+    require(drv.kind == "random_acceleration" && !drv.amplitude, "drive.tune_window", std::to_string(drv.tune_window),
+            "only applies to drive.kind = \"random_acceleration\" without a fixed drive.amplitude");
+  }
+  if (drv.kind == "random_acceleration" && !drv.amplitude) {
+    require(con.restitution < 1.0, "drive.kind", "\"random_acceleration\"",
+            "needs contact.restitution < 1 to tune its amplitude (elastic spheres never dissipate the kicks); "
+            "use \"rescale\" or give drive.amplitude");
+  }
+  const double tc = collision_time(con);
+  require(run.dt > 0.0 && run.dt <= tc / 20.0, "run.dt", render(run.dt),
+          "must be in (0, t_c/20 = " + render(tc / 20.0) + "] for contact.stiffness = " + render(con.stiffness) +
+              " and contact.restitution = " + render(con.restitution) + " (t_c = " + render(tc) + ")");
+  require(run.equilibration_steps >= 0, "run.equilibration_steps", std::to_string(run.equilibration_steps), "must be >= 0");
+  require(run.steps >= 1, "run.steps", std::to_string(run.steps), "must be >= 1");
+  require(run.sample_every >= 1 && run.sample_every <= run.steps, "run.sample_every", std::to_string(run.sample_every),
+          "must be in [1, run.steps = " + std::to_string(run.steps) + "]");
+  require(run.seed >= 0, "run.seed", std::to_string(run.seed), "must be >= 0");
+  require(run.skin > 0.0 && run.skin <= units::diameter, "run.skin", render(run.skin), "must be in (0, 2] (at most d)");
+  require(run.threads >= 1 && run.threads <= 1024, "run.threads", std::to_string(run.threads), "must be in [1, 1024]");
+  for (const double t : mea.histogram_times) {
+    require(std::isfinite(t) && t >= 0.0, "measure.histogram_times", render(t), "times must be >= 0");
+  }
+  require(mea.histogram_bins >= 2 && mea.histogram_bins <= 100000, "measure.histogram_bins", std::to_string(mea.histogram_bins),
+          "must be in [2, 100000]");
+  require(mea.rdf_bins >= 1 && mea.rdf_bins <= 100000, "measure.rdf_bins", std::to_string(mea.rdf_bins), "must be in [1, 100000]");
+  require(mea.rdf_every >= 0, "measure.rdf_every", std::to_string(mea.rdf_every), "must be >= 0 (0: no g(r))");
+  // The box must hold the neighbour search: L/2 >= interaction range + skin.
+  const double length = box_length_for(static_cast<std::size_t>(sys.n_particles), sys.phi, units::diameter);
+  const double range = units::diameter + (con.hamaker > 0.0 ? con.cohesion_range : 0.0) + run.skin;
+  require(length >= 2.0 * range, "system.n_particles", std::to_string(sys.n_particles),
+          "too few particles: the box (L = " + render(length) + ") must be at least twice the interaction range + skin (" +
+              render(range) + ")");
+  require(std::isfinite(mea.rdf_max) && mea.rdf_max >= 0.0 && mea.rdf_max <= 0.5 * length, "measure.rdf_max", render(mea.rdf_max),
+          "must be in [0, L/2 = " + render(0.5 * length) + "] (0: min(3 d, L/2))");
+}
+
+}  // namespace
+
+double collision_time(const ContactSettings& contact) {
+  const double reduced_mass = 0.5 * units::mass;
+  return SpringDashpot::from_restitution(contact.stiffness, contact.restitution, reduced_mass).collision_time(reduced_mass);
+}
+
+RunConfig parse_run_config(toml::table table, const std::vector<std::string>& overrides) {
+  for (const auto& o : overrides) apply_override(table, o);
+  RunConfig c;
+  KeyReader keys(table);
+  keys.read("system.n_particles", c.system.n_particles);
+  keys.read("system.phi", c.system.phi);
+  keys.read("system.init", c.system.init);
+  keys.read("contact.stiffness", c.contact.stiffness);
+  keys.read("contact.restitution", c.contact.restitution);
+  keys.read("contact.hamaker", c.contact.hamaker);
+  keys.read("contact.z0", c.contact.z0);
+  keys.read("contact.cohesion_range", c.contact.cohesion_range);
+  keys.read("contact.clamp_tensile", c.contact.clamp_tensile);
+  keys.read("drive.kind", c.drive.kind);
+  keys.read("drive.temperature", c.drive.temperature);
+  keys.read("drive.amplitude", c.drive.amplitude);
+  keys.read("drive.tune_window", c.drive.tune_window);
+  keys.read("run.dt", c.run.dt);
+  keys.read("run.equilibration_steps", c.run.equilibration_steps);
+  keys.read("run.steps", c.run.steps);
+  keys.read("run.sample_every", c.run.sample_every);
+  keys.read("run.seed", c.run.seed);
+  keys.read("run.skin", c.run.skin);
+  keys.read("run.threads", c.run.threads);
+  keys.read("measure.histogram_times", c.measure.histogram_times);
+  keys.read("measure.histogram_bins", c.measure.histogram_bins);
+  keys.read("measure.rdf_bins", c.measure.rdf_bins);
+  keys.read("measure.rdf_max", c.measure.rdf_max);
+  keys.read("measure.rdf_every", c.measure.rdf_every);
+  keys.reject_unknown();
+  validate(c, keys);
+  return c;
+}
+
+RunConfig load_run_config(const std::filesystem::path& path, const std::vector<std::string>& overrides) {
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec)) throw Error("config file '" + path.string() + "' does not exist");
+  if (std::filesystem::is_directory(path, ec)) throw Error("config file '" + path.string() + "' is a directory, not a file");
+  try {
+    return parse_run_config(toml::parse_file(path.string()), overrides);
+  } catch (const toml::parse_error& e) {
+    std::ostringstream s;
+    s << "config file '" << path.string() << "': " << e.description() << " (line " << e.source().begin.line << ")";
+    throw Error(s.str());
+  }
+}
+
+toml::table RunConfig::to_toml() const {
+  toml::array times;
+  for (const double t : measure.histogram_times) times.push_back(t);
+  toml::table drive_table{{"kind", drive.kind}, {"temperature", drive.temperature}};
+  if (drive.amplitude) drive_table.insert("amplitude", *drive.amplitude);
+  if (drive.kind == "random_acceleration" && !drive.amplitude) {
+    drive_table.insert("tune_window", static_cast<std::int64_t>(drive.tune_window));
+  }
+  return toml::table{
+      {"system", toml::table{{"n_particles", system.n_particles}, {"phi", system.phi}, {"init", system.init}}},
+      {"contact", toml::table{{"stiffness", contact.stiffness},
+                              {"restitution", contact.restitution},
+                              {"hamaker", contact.hamaker},
+                              {"z0", contact.z0},
+                              {"cohesion_range", contact.cohesion_range},
+                              {"clamp_tensile", contact.clamp_tensile}}},
+      {"drive", drive_table},
+      {"run", toml::table{{"dt", run.dt},
+                          {"equilibration_steps", run.equilibration_steps},
+                          {"steps", run.steps},
+                          {"sample_every", run.sample_every},
+                          {"seed", run.seed},
+                          {"skin", run.skin},
+                          {"threads", run.threads}}},
+      {"measure", toml::table{{"histogram_times", times},
+                              {"histogram_bins", measure.histogram_bins},
+                              {"rdf_bins", measure.rdf_bins},
+                              {"rdf_max", measure.rdf_max},
+                              {"rdf_every", measure.rdf_every}}},
+  };
+}
+
+}  // namespace enskog

@@ -1,0 +1,69 @@
+// The settings of one `enskog run`, read from TOML and validated where they enter:
+// every key is known, of the right type and in range, or an enskog::Error names it.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <toml++/toml.h>
+
+#include "enskog/drive/registry.hpp"
+
+namespace enskog {
+
+struct SystemSettings {
+  std::int64_t n_particles = 500;
+  double phi = 0.3;
+  std::string init = "fcc";
+};
+
+struct ContactSettings {
+  double stiffness = 7.0e4;      // K
+  double restitution = 1.0;      // e
+  double hamaker = 0.0;          // A
+  double z0 = 8.0e-6;            // inner vdW cut-off of the surface distance
+  double cohesion_range = 0.2;   // outer vdW cut-off of the surface distance (0.1 d)
+  bool clamp_tensile = false;    // clamp the dashpot so the contact force is never attractive
+};
+
+struct RunSettings {
+  double dt = 1.0e-4;
+  std::int64_t equilibration_steps = 20000;
+  std::int64_t steps = 100000;
+  std::int64_t sample_every = 100;
+  std::int64_t seed = 1;
+  double skin = 0.2;
+  std::int64_t threads = 1;
+};
+
+struct MeasureSettings {
+  std::vector<double> histogram_times;  // simulated times for velocity histograms
+  std::int64_t histogram_bins = 60;
+  std::int64_t rdf_bins = 200;
+  double rdf_max = 0.0;                 // 0: min(3 d, L/2)
+  std::int64_t rdf_every = 10;          // in samples
+};
+
+struct RunConfig {
+  SystemSettings system;
+  ContactSettings contact;
+  DriveSettings drive;
+  RunSettings run;
+  MeasureSettings measure;
+
+  // Every setting, defaults filled in, as TOML (written to the output directory).
+  [[nodiscard]] toml::table to_toml() const;
+};
+
+// Reads a config file, applies `--set section.key=value` overrides, validates.
+RunConfig load_run_config(const std::filesystem::path& path, const std::vector<std::string>& overrides = {});
+// The same from an already parsed table (tests, sweeps).
+RunConfig parse_run_config(toml::table table, const std::vector<std::string>& overrides = {});
+
+// The collision time of the configured contact (for the dt check and reports).
+double collision_time(const ContactSettings& contact);
+
+}  // namespace enskog

@@ -1,0 +1,32 @@
+// Measurements are observers: the run loop hands each of them a Sample every
+// sample_every steps, and at the end each writes its files and its part of
+// summary.json. A new measurement is a new Observer subclass added in run/observers.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+
+#include "enskog/core/system.hpp"
+#include "enskog/soft/pair_forces.hpp"
+
+namespace enskog {
+
+struct Sample {
+  std::uint64_t step = 0;
+  double time = 0.0;
+  bool measuring = false;  // false during equilibration
+  const System* system = nullptr;
+  const PairSums* pairs = nullptr;
+  double temperature = 0.0;  // instantaneous T of the velocities now
+};
+
+class Observer {
+ public:
+  virtual ~Observer() = default;
+  virtual void observe(const Sample& sample) = 0;
+  // Writes the observer's files into dir and its results into summary.
+  virtual void finish(const std::filesystem::path& dir, nlohmann::json& summary) = 0;
+};
+
+}  // namespace enskog

@@ -1,0 +1,34 @@
+// The radial distribution function g(r), averaged over measured samples (every
+// `every`-th sample), and its contact value: g extrapolated to r = d by a straight
+// line through the bins in [d, d + 0.1 d] (soft spheres overlap, so g does not jump
+// exactly at d).
+#pragma once
+
+#include <vector>
+
+#include "enskog/measure/observer.hpp"
+
+namespace enskog {
+
+class RdfObserver final : public Observer {
+ public:
+  RdfObserver(double r_max, int bins, int every);
+  void observe(const Sample& sample) override;
+  void finish(const std::filesystem::path& dir, nlohmann::json& summary) override;
+
+  [[nodiscard]] std::vector<double> g() const;
+  [[nodiscard]] double bin_width() const { return r_max_ / static_cast<double>(counts_.size()); }
+  [[nodiscard]] double contact_value(double diameter) const;
+
+ private:
+  double r_max_;
+  int every_;
+  std::uint64_t seen_ = 0;
+  std::uint64_t taken_ = 0;
+  double density_ = 0.0;
+  std::size_t n_ = 0;
+  double diameter_ = 2.0;
+  std::vector<double> counts_;
+};
+
+}  // namespace enskog

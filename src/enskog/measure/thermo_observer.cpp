@@ -1,0 +1,58 @@
+#include "enskog/measure/thermo_observer.hpp"
+
+#include <algorithm>
+#include <fmt/format.h>
+
+#include "enskog/core/error.hpp"
+#include "enskog/measure/block_average.hpp"
+
+namespace enskog {
+
+ThermoRow thermo_row(const Sample& s) {
+  const auto n = static_cast<double>(s.system->size());
+  const double norm = 3.0 * n * s.temperature;  // k_B = 1
+  ThermoRow row{};
+  row.time = s.time;
+  row.temperature = s.temperature;
+  row.y_contact = norm > 0.0 ? s.pairs->virial_contact / norm : 0.0;
+  row.y_cohesive = norm > 0.0 ? s.pairs->virial_cohesive / norm : 0.0;
+  row.y = row.y_contact + row.y_cohesive;
+  row.contacts = static_cast<double>(s.pairs->contacts);
+  row.max_overlap_over_d = s.pairs->max_overlap / s.system->diameter;
+  return row;
+}
+
+ThermoObserver::ThermoObserver(const std::filesystem::path& timeseries_path) : out_(timeseries_path) {
+  if (!out_) throw Error("cannot write " + timeseries_path.string());
+  out_ << "t,T,y,y_contact,y_cohesive,contacts,max_overlap_over_d\n";
+}
+
+void ThermoObserver::observe(const Sample& sample) {
+  last_ = thermo_row(sample);
+  out_ << fmt::format("{:.6f},{:.9g},{:.9g},{:.9g},{:.9g},{:.0f},{:.6g}\n", last_.time, last_.temperature, last_.y,
+                      last_.y_contact, last_.y_cohesive, last_.contacts, last_.max_overlap_over_d);
+  if (sample.measuring) {
+    measured_.push_back(last_);
+    max_overlap_ = std::max(max_overlap_, last_.max_overlap_over_d);
+  }
+}
+
+void ThermoObserver::finish(const std::filesystem::path& /*dir*/, nlohmann::json& summary) {
+  out_.flush();
+  const auto estimate = [&](double ThermoRow::*field) {
+    std::vector<double> series;
+    series.reserve(measured_.size());
+    for (const auto& r : measured_) series.push_back(r.*field);
+    const BlockEstimate e = block_average(series);
+    return nlohmann::json{{"mean", e.mean}, {"stderr", e.stderr_}, {"block_length_samples", e.block_length},
+                          {"blocks", e.blocks}, {"samples", e.samples}};
+  };
+  summary["y"] = estimate(&ThermoRow::y);
+  summary["y_contact"] = estimate(&ThermoRow::y_contact);
+  summary["y_cohesive"] = estimate(&ThermoRow::y_cohesive);
+  summary["T"] = estimate(&ThermoRow::temperature);
+  summary["contacts"] = estimate(&ThermoRow::contacts);
+  summary["max_overlap_over_d"] = max_overlap_;
+}
+
+}  // namespace enskog

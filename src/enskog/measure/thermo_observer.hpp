@@ -1,0 +1,35 @@
+// Temperature, excess compressibility y from the virial (eq 27) split into the contact
+// part and the cohesive part y3 (eq 28), contacts and the largest overlap: one row of
+// timeseries.csv per sample, streamed; time averages with block standard errors of
+// the measured samples.
+#pragma once
+
+#include <fstream>
+#include <vector>
+
+#include "enskog/measure/observer.hpp"
+
+namespace enskog {
+
+struct ThermoRow {
+  double time, temperature, y, y_contact, y_cohesive, contacts, max_overlap_over_d;
+};
+
+ThermoRow thermo_row(const Sample& sample);
+
+class ThermoObserver final : public Observer {
+ public:
+  explicit ThermoObserver(const std::filesystem::path& timeseries_path);
+  void observe(const Sample& sample) override;
+  void finish(const std::filesystem::path& dir, nlohmann::json& summary) override;
+  [[nodiscard]] const ThermoRow& last() const { return last_; }
+  [[nodiscard]] const std::vector<ThermoRow>& measured() const { return measured_; }
+
+ private:
+  std::ofstream out_;
+  std::vector<ThermoRow> measured_;
+  ThermoRow last_{};
+  double max_overlap_ = 0.0;
+};
+
+}  // namespace enskog

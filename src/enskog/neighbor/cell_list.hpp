@@ -1,0 +1,41 @@
+// A linked-cell grid over the periodic box: cells at least `min_cell_size` wide,
+// particles binned by their wrapped position. Usable only with 3 or more cells per
+// side (else the 27-cell stencil would visit a pair twice); callers fall back to the
+// naive search.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "enskog/core/system.hpp"
+#include "enskog/neighbor/pair_visitor.hpp"
+
+namespace enskog {
+
+class CellList {
+ public:
+  CellList(const System& system, double min_cell_size);
+
+  [[nodiscard]] static bool usable(double box_length, double min_cell_size) {
+    return static_cast<int>(box_length / min_cell_size) >= 3;
+  }
+  [[nodiscard]] int cells_per_side() const { return cells_per_side_; }
+  // Particle indices in cell order: the particles of cell c are
+  // order()[cell_start()[c] .. cell_start()[c+1]).
+  [[nodiscard]] const std::vector<std::uint32_t>& order() const { return order_; }
+  [[nodiscard]] const std::vector<std::uint32_t>& cell_start() const { return cell_start_; }
+
+  // Visits each pair closer than cutoff (<= min_cell_size) once.
+  void for_each_pair(const System& system, double cutoff, const PairVisitor& visit) const;
+
+ private:
+  int cells_per_side_ = 0;
+  std::vector<std::uint32_t> order_;
+  std::vector<std::uint32_t> cell_start_;
+};
+
+// Visits each pair closer than cutoff once, by cell list where the box allows it,
+// else by the naive search.
+void find_pairs(const System& system, double cutoff, const PairVisitor& visit);
+
+}  // namespace enskog

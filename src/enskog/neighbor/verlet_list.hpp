@@ -1,0 +1,54 @@
+// A half Verlet list with a skin: for each particle i the j > i (in build order)
+// within cutoff + skin, stored in compressed rows with the periodic shift code packed
+// into the low 5 bits. Rebuilt when any particle has moved more than half the skin
+// since the last build; a build wraps positions and may reorder the particle store
+// by cell for memory locality.
+#pragma once
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "enskog/core/system.hpp"
+
+namespace enskog {
+
+class VerletList {
+ public:
+  static constexpr std::uint32_t shift_bits = 5;
+  static constexpr std::uint32_t shift_mask = (1U << shift_bits) - 1;
+
+  VerletList(double cutoff, double skin, bool sort_by_cell = true);
+
+  // Wraps positions, optionally reorders the store by cell, and rebuilds the list.
+  void build(System& system);
+  [[nodiscard]] bool needs_rebuild(const System& system) const;
+  // The same criterion for a caller that tracked the largest squared displacement
+  // since the last build itself (the integrator does, inside its drift loop).
+  [[nodiscard]] bool needs_rebuild(double max_displacement2) const {
+    return x0_.empty() || max_displacement2 > 0.25 * skin_ * skin_;
+  }
+  [[nodiscard]] const std::vector<double>& reference_x() const { return x0_; }
+  [[nodiscard]] const std::vector<double>& reference_y() const { return y0_; }
+  [[nodiscard]] const std::vector<double>& reference_z() const { return z0_; }
+
+  [[nodiscard]] std::span<const std::uint32_t> neighbors_of(std::size_t i) const {
+    return {entries_.data() + offsets_[i], entries_.data() + offsets_[i + 1]};
+  }
+  [[nodiscard]] std::size_t size() const { return offsets_.empty() ? 0 : offsets_.size() - 1; }
+  [[nodiscard]] std::size_t pair_count() const { return entries_.size(); }
+  [[nodiscard]] std::size_t builds() const { return builds_; }
+  [[nodiscard]] double cutoff() const { return cutoff_; }
+  [[nodiscard]] double skin() const { return skin_; }
+
+ private:
+  double cutoff_;
+  double skin_;
+  bool sort_by_cell_;
+  std::size_t builds_ = 0;
+  std::vector<std::uint32_t> offsets_;
+  std::vector<std::uint32_t> entries_;  // (j << shift_bits) | shift_code
+  std::vector<double> x0_, y0_, z0_;     // positions at the last build
+};
+
+}  // namespace enskog

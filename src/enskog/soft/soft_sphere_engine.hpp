@@ -1,0 +1,57 @@
+// The time-driven soft-sphere engine: velocity Verlet over the one pair loop, with a
+// Verlet neighbour list and a driver. step() reads as the list of what happens in one
+// time step; ARCHITECTURE.md describes the data flow.
+#pragma once
+
+#include <cstdint>
+
+#include "enskog/contact/normal_contact_law.hpp"
+#include "enskog/core/system.hpp"
+#include "enskog/drive/driver.hpp"
+#include "enskog/neighbor/verlet_list.hpp"
+#include "enskog/soft/pair_forces.hpp"
+
+namespace enskog {
+
+struct SoftEngineSettings {
+  double dt = 1e-4;
+  double skin = 0.2;       // Verlet skin, in length units
+  int threads = 1;
+  bool sort_by_cell = true;
+};
+
+class SoftSphereEngine {
+ public:
+  // Builds the neighbour list and evaluates the initial forces.
+  SoftSphereEngine(System& system, const NormalContactLaw& law, const SoftEngineSettings& settings, Driver& driver);
+
+  void step();
+
+  [[nodiscard]] const PairSums& pair_sums() const { return pair_sums_; }
+  // Kinetic energy after the second half kick of the last step, before the driver.
+  [[nodiscard]] double kinetic_energy_before_drive() const { return kinetic_energy_; }
+  [[nodiscard]] std::uint64_t steps() const { return steps_; }
+  [[nodiscard]] const VerletList& neighbors() const { return neighbors_; }
+  [[nodiscard]] const NormalContactLaw& law() const { return law_; }
+  [[nodiscard]] double dt() const { return settings_.dt; }
+
+ private:
+  void half_kick_and_drift();
+  void update_neighbors_if_needed();
+  void compute_forces();
+  void half_kick();
+  void drive();
+
+  System& system_;
+  NormalContactLaw law_;
+  SoftEngineSettings settings_;
+  Driver& driver_;
+  VerletList neighbors_;
+  PairForces forces_;
+  PairSums pair_sums_;
+  double kinetic_energy_ = 0.0;
+  double max_displacement2_ = 0.0;
+  std::uint64_t steps_ = 0;
+};
+
+}  // namespace enskog

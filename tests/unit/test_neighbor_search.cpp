@@ -1,0 +1,106 @@
+// The cell list and the Verlet list find exactly the pairs of the naive O(N^2) search.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <set>
+#include <tuple>
+
+#include "enskog/core/rng.hpp"
+#include "enskog/init/initial_state.hpp"
+#include "enskog/neighbor/cell_list.hpp"
+#include "enskog/neighbor/naive_search.hpp"
+#include "enskog/neighbor/verlet_list.hpp"
+
+namespace enskog {
+namespace {
+
+using PairSet = std::set<std::tuple<std::uint32_t, std::uint32_t, std::uint32_t>>;
+
+// Normalised (i < j, shift of r_i - r_j) so two searches can be compared.
+void insert(PairSet& set, std::uint32_t i, std::uint32_t j, std::uint32_t shift) {
+  if (i > j) {
+    std::swap(i, j);
+    shift = 26 - shift;
+  }
+  EXPECT_TRUE(set.emplace(i, j, shift).second) << "pair visited twice: " << i << " " << j;
+}
+
+PairSet naive_pairs(const System& s, double cutoff) {
+  PairSet set;
+  naive_pair_search(s, cutoff, [&](auto i, auto j, auto sh) { insert(set, i, j, sh); });
+  return set;
+}
+
+System random_gas(std::size_t n, double phi, std::uint64_t seed) {
+  // Uniform random points (overlaps allowed): the search must not care.
+  System s;
+  s.particles.resize(n);
+  s.box = Box(box_length_for(n, phi, 2.0));
+  auto rng = make_rng(seed, RngStream::positions);
+  for (std::size_t i = 0; i < n; ++i) {
+    s.particles.set_position(i, {uniform01(rng) * s.box.length(), uniform01(rng) * s.box.length(),
+                                 uniform01(rng) * s.box.length()});
+  }
+  return s;
+}
+
+class SearchAgreement : public ::testing::TestWithParam<std::tuple<double, bool>> {};
+
+TEST_P(SearchAgreement, CellListEqualsNaive) {
+  const auto [phi, packed] = GetParam();
+  const System s = packed ? make_positions("random", 500, phi, 2.0, 7) : random_gas(1000, phi, 3);
+  for (const double cutoff : {2.0, 2.2, 2.6}) {
+    ASSERT_TRUE(CellList::usable(s.box.length(), cutoff));
+    PairSet cells;
+    CellList(s, cutoff).for_each_pair(s, cutoff, [&](auto i, auto j, auto sh) { insert(cells, i, j, sh); });
+    const PairSet naive = naive_pairs(s, cutoff);
+    if (packed && cutoff == 2.0) {
+      EXPECT_TRUE(naive.empty()) << "a random packing must not overlap";
+    } else {
+      EXPECT_GT(naive.size(), 0U);
+    }
+    EXPECT_EQ(cells, naive) << "phi " << phi << " cutoff " << cutoff;
+  }
+}
+
+TEST_P(SearchAgreement, VerletListEqualsNaive) {
+  const auto [phi, packed] = GetParam();
+  System s = packed ? make_positions("random", 500, phi, 2.0, 11) : random_gas(1000, phi, 5);
+  VerletList list(2.0, 0.3, /*sort_by_cell=*/true);
+  list.build(s);  // reorders the store: compare against the naive search of the new order
+  PairSet verlet;
+  for (std::uint32_t i = 0; i < s.size(); ++i) {
+    for (const std::uint32_t e : list.neighbors_of(i)) {
+      insert(verlet, i, e >> VerletList::shift_bits, e & VerletList::shift_mask);
+    }
+  }
+  EXPECT_EQ(verlet, naive_pairs(s, 2.3));
+}
+
+INSTANTIATE_TEST_SUITE_P(States, SearchAgreement,
+                         ::testing::Values(std::make_tuple(0.1, false), std::make_tuple(0.3, false),
+                                           std::make_tuple(0.45, true), std::make_tuple(0.6, true)));
+
+TEST(VerletList, RebuildCriterionIsHalfTheSkin) {
+  System s = random_gas(200, 0.2, 1);
+  VerletList list(2.0, 0.4);
+  list.build(s);
+  EXPECT_FALSE(list.needs_rebuild(s));
+  s.particles.x[17] += 0.19;
+  EXPECT_FALSE(list.needs_rebuild(s));
+  s.particles.x[17] += 0.02;
+  EXPECT_TRUE(list.needs_rebuild(s));
+}
+
+TEST(VerletList, ReorderKeepsIdentity) {
+  System s = random_gas(300, 0.3, 2);
+  const System before = s;
+  VerletList(2.0, 0.2).build(s);
+  for (std::size_t k = 0; k < s.size(); ++k) {
+    const std::uint32_t id = s.particles.id[k];
+    EXPECT_DOUBLE_EQ(s.particles.x[k], before.box.wrap(before.particles.x[id]));
+  }
+}
+
+}  // namespace
+}  // namespace enskog
