@@ -20,9 +20,11 @@ class ReferenceTable {
     if (!in) throw std::runtime_error("missing reference table " + path);
     std::string line;
     std::getline(in, line);
+    strip_cr(line);
     std::stringstream header(line);
     for (std::string name; std::getline(header, name, ',');) names_.push_back(name);
     while (std::getline(in, line)) {
+      strip_cr(line);
       if (line.empty()) continue;
       std::stringstream row(line);
       std::size_t k = 0;
@@ -52,6 +54,9 @@ class ReferenceTable {
   }
 
  private:
+  static void strip_cr(std::string& line) {
+    if (!line.empty() && line.back() == '\r') line.pop_back();  // some tables have CRLF endings
+  }
   std::vector<std::string> names_;
   std::map<std::string, std::vector<double>> columns_;
 };

@@ -25,14 +25,6 @@ namespace enskog {
 
 namespace {
 
-NormalContactLaw make_contact_law(const ContactSettings& c, const System& system) {
-  NormalContactLaw law;
-  law.diameter = system.diameter;
-  law.spring = SpringDashpot::from_restitution(c.stiffness, c.restitution, 0.5 * system.mass, c.clamp_tensile);
-  law.cohesion = HamakerCohesion{c.hamaker, system.diameter, c.z0, c.cohesion_range};
-  return law;
-}
-
 // Energy input of the kicks (m a^2 dt / 6 per particle and unit time) balanced against
 // the Enskog collisional loss (1 - e^2) omega T / 2 with the Carnahan-Starling g0.
 double random_acceleration_guess(const RunConfig& c, const System& s) {
@@ -65,6 +57,14 @@ void check_stability(const Sample& sample, const ThermoRow& row) {
 
 }  // namespace
 
+NormalContactLaw make_contact_law(const ContactSettings& c, double mass, double diameter) {
+  NormalContactLaw law;
+  law.diameter = diameter;
+  law.spring = SpringDashpot::from_restitution(c.stiffness, c.restitution, 0.5 * mass, c.clamp_tensile);
+  law.cohesion = HamakerCohesion{c.hamaker, diameter, c.z0, c.cohesion_range};
+  return law;
+}
+
 void prepare_output_directory(const std::filesystem::path& dir, bool force) {
   namespace fs = std::filesystem;
   std::error_code ec;
@@ -86,7 +86,7 @@ nlohmann::json run_simulation(const RunConfig& config, const RunOptions& options
   System system = make_positions(config.system.init, static_cast<std::size_t>(config.system.n_particles),
                                  config.system.phi, units::diameter, seed);
   assign_maxwell_velocities(system, config.drive.temperature, seed);
-  const NormalContactLaw law = make_contact_law(config.contact, system);
+  const NormalContactLaw law = make_contact_law(config.contact, system.mass, system.diameter);
 
   DriverContext context;
   context.seed = seed;

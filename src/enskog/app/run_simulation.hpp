@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
+#include "enskog/contact/normal_contact_law.hpp"
 #include "enskog/io/run_config.hpp"
 
 namespace enskog {
@@ -18,6 +19,9 @@ struct RunOptions {
 
 // Returns the summary that was written to out_dir/summary.json.
 nlohmann::json run_simulation(const RunConfig& config, const RunOptions& options);
+
+// The contact law of the settings for spheres of the given mass and diameter.
+NormalContactLaw make_contact_law(const ContactSettings& contact, double mass, double diameter);
 
 // Checks that dir is empty (or absent) unless force, and writable; creates it.
 void prepare_output_directory(const std::filesystem::path& dir, bool force);
