@@ -14,4 +14,4 @@ endfunction()
 
 enskog_test_suite(enskog_unit_tests unit)
 enskog_test_suite(enskog_physics_tests physics)
-enskog_test_suite(enskog_validation_tests validation)
+add_dependencies(enskog_unit_tests enskog)

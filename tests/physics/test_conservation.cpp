@@ -33,7 +33,8 @@ TEST(Conservation, ElasticEnergyDriftAndMomentum) {
   const Vec3 p = total_momentum(s);
   const double scale = s.mass * std::sqrt(1.0 / s.mass) * static_cast<double>(s.size());
   EXPECT_LT(norm(p) / scale, 1e-12);
-  RecordProperty("energy_drift", std::to_string(std::abs(energy() - e0) / e0));
+  RecordProperty("energy_drift", ::testing::PrintToString(std::abs(energy() - e0) / e0));
+  RecordProperty("worst_energy_deviation", ::testing::PrintToString(worst));
 }
 
 }  // namespace

@@ -1,9 +1,13 @@
-// The one pair loop of the soft-sphere engine: it walks the Verlet list, evaluates the
-// contact law for each pair in range, accumulates the forces and, in the same pass,
-// the virial sums that the pressure observers need (eqs 27-28).
+// The one pair loop of the soft-sphere engine. It runs in two passes over the Verlet
+// list: a read-only search for the pairs inside the interaction range (threaded over
+// rows; at T = 1 only a few per cent of listed pairs touch), then the contact law on
+// those pairs alone, which accumulates forces and, in the same pass, the virial sums
+// the pressure observers need (eqs 27-28). The second pass runs in a fixed order, so
+// the result does not depend on the thread count's scheduling.
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <vector>
 
 #include "enskog/contact/normal_contact_law.hpp"
@@ -29,10 +33,15 @@ class PairForces {
   [[nodiscard]] int threads() const { return threads_; }
 
  private:
+  struct InRange {
+    std::uint32_t i;
+    std::uint32_t entry;  // the Verlet-list entry: j and shift code
+  };
+  void find_pairs_in_range(const System& system, const VerletList& list, double range);
+
   int threads_;
-  // Per-thread force buffers for threads > 0, reduced in thread order so the result
-  // does not depend on scheduling.
-  std::vector<std::vector<double>> buffers_;
+  std::vector<std::vector<InRange>> in_range_;  // one per thread, concatenated in order
+  std::vector<std::size_t> row_split_;
 };
 
 }  // namespace enskog

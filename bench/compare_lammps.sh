@@ -1,0 +1,44 @@
+#!/usr/bin/env bash
+# Side-by-side speed of enskog and LAMMPS (Debian package lammps, `scripts/setup --bench`)
+# on the paper's system: phi = 0.54, e = 0.9, K = 7e4, dt = 1e-4, T = 1, rescaling every
+# step, FCC start; both timed over the steps after an equilibration, on this machine, in
+# this run. Prints particle-steps per second of each and the ratio; for N >= 32000 also
+# enskog on 2 threads and its speed-up.
+# usage: bench/compare_lammps.sh [N ...]   (N = 4 c^3; default: 500 32000 256000)
+set -euo pipefail
+here=$(cd "$(dirname "$0")" && pwd)
+root=$(cd "$here/.." && pwd)
+enskog=${ENSKOG:-$root/build/release/enskog}
+[[ -x $enskog ]] || { echo "build enskog first: cmake --preset release && cmake --build --preset release" >&2; exit 1; }
+command -v lmp >/dev/null || { echo "LAMMPS (lmp) not found: scripts/setup --bench" >&2; exit 1; }
+sizes=("$@")
+((${#sizes[@]})) || sizes=(500 32000 256000)
+phi=0.54 e=0.9 kn=70000
+read -r rho gamman < <(awk -v phi=$phi -v e=$e -v kn=$kn 'BEGIN { pi = atan2(0, -1); m = 4 / 3 * pi;
+  meff = m / 2; le = log(e); printf "%.12g %.12g\n", phi / m, 2 * sqrt(kn / meff) * (-le) / sqrt(pi * pi + le * le) }')
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+printf "%8s %14s %14s %7s %16s %8s\n" N enskog_1core lammps_1core ratio enskog_2threads speedup
+for n in "${sizes[@]}"; do
+  c=$(awk -v n="$n" 'BEGIN { printf "%d", (n / 4) ^ (1 / 3) + 0.5 }')
+  # Enough steps for a few seconds of LAMMPS at each size.
+  if ((n <= 4000)); then neq=20000 nprod=100000; elif ((n <= 32000)); then neq=2000 nprod=5000; else neq=500 nprod=1000; fi
+  (cd "$work" && lmp -in "$here/lammps/in.enskog_bench" -log "lammps_$n.log" -screen none -var c "$c" -var rho "$rho" \
+     -var kn "$kn" -var gamman "$gamman" -var seed 4242 -var neq "$neq" -var nprod "$nprod")
+  # The last "Performance" line belongs to the production run.
+  lammps_rate=$(awk -v n="$n" '/^Performance:/ { r = $(NF - 1) } END { printf "%.4g", r * n }' "$work/lammps_$n.log")
+  enskog_rate() {
+    "$enskog" run "$root/examples/paper_dense_inelastic.toml" --out "$work/enskog_${n}_$1" --force --quiet \
+      --set system.n_particles="$n" --set run.equilibration_steps="$neq" --set run.steps="$nprod" \
+      --set run.threads="$1" --set measure.histogram_times=[] --set measure.rdf_every=0 >/dev/null
+    awk -F: '/particle_steps_per_second/ { gsub(/[ ,]/, "", $2); printf "%.4g", $2 }' "$work/enskog_${n}_$1/summary.json"
+  }
+  one=$(enskog_rate 1)
+  ratio=$(awk -v a="$one" -v b="$lammps_rate" 'BEGIN { printf "%.2f", a / b }')
+  two="-" speedup="-"
+  if ((n >= 32000)); then
+    two=$(enskog_rate 2)
+    speedup=$(awk -v a="$two" -v b="$one" 'BEGIN { printf "%.2f", a / b }')
+  fi
+  printf "%8s %14s %14s %7s %16s %8s\n" "$n" "$one" "$lammps_rate" "$ratio" "$two" "$speedup"
+done
