@@ -23,11 +23,8 @@ class VerletList {
   // Wraps positions, optionally reorders the store by cell, and rebuilds the list.
   void build(System& system);
   [[nodiscard]] bool needs_rebuild(const System& system) const;
-  // The same criterion for a caller that tracked the largest squared displacement
-  // since the last build itself (the integrator does, inside its drift loop).
-  [[nodiscard]] bool needs_rebuild(double max_displacement2) const {
-    return x0_.empty() || max_displacement2 > 0.25 * skin_ * skin_;
-  }
+  // Positions at the last build, for callers that check the displacement themselves
+  // (the integrator does, inside its drift loop).
   [[nodiscard]] const std::vector<double>& reference_x() const { return x0_; }
   [[nodiscard]] const std::vector<double>& reference_y() const { return y0_; }
   [[nodiscard]] const std::vector<double>& reference_z() const { return z0_; }

@@ -1,6 +1,7 @@
 #include "enskog/soft/pair_forces.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "enskog/neighbor/periodic_shift.hpp"
@@ -18,9 +19,24 @@ PairForces::PairForces(int threads) : threads_(std::max(threads, 1)) {
   in_range_.resize(static_cast<std::size_t>(threads_));
 }
 
+void PairForces::pack_positions(const System& system) {
+  const auto& p = system.particles;
+  const std::size_t n = p.size();
+  packed_.resize(4 * n);
+  float* out = packed_.data();
+#pragma omp parallel for schedule(static) num_threads(threads_) if (threads_ > 1)
+  for (std::size_t i = 0; i < n; ++i) {
+    out[4 * i] = static_cast<float>(p.x[i]);
+    out[4 * i + 1] = static_cast<float>(p.y[i]);
+    out[4 * i + 2] = static_cast<float>(p.z[i]);
+    out[4 * i + 3] = 0.0F;
+  }
+}
+
 void PairForces::find_pairs_in_range(const System& system, const VerletList& list, double range) {
   const auto& p = system.particles;
   const std::size_t n = p.size();
+  pack_positions(system);
   const auto t = static_cast<std::size_t>(threads_);
   // Rows split into shares of equal pair counts.
   row_split_.assign(t + 1, n);
@@ -34,21 +50,31 @@ void PairForces::find_pairs_in_range(const System& system, const VerletList& lis
       if (pairs >= next * share) row_split_[next++] = i + 1;
     }
   }
-  const auto shifts = shift_table(system.box.length());
-  const double range2 = range * range;
+  const double length = system.box.length();
+  std::array<float, 3 * 27> shifts{};
+  for (std::uint32_t c = 0; c < 27; ++c) {
+    const Vec3 s = shift_table(length)[c];
+    shifts[3 * c] = static_cast<float>(s.x);
+    shifts[3 * c + 1] = static_cast<float>(s.y);
+    shifts[3 * c + 2] = static_cast<float>(s.z);
+  }
+  // Float coordinates err by about L * 2^-24 each; the margin covers that many times.
+  const double margin = std::max(1e-3, 64.0 * length * 0x1.0p-24);
+  const auto range2 = static_cast<float>((range + margin) * (range + margin));
+  const float* pos = packed_.data();
   const auto search = [&](std::size_t k) {
     auto& found = in_range_[k];
     found.clear();
     for (std::size_t i = row_split_[k]; i < row_split_[k + 1]; ++i) {
-      const double xi = p.x[i];
-      const double yi = p.y[i];
-      const double zi = p.z[i];
+      const float xi = pos[4 * i];
+      const float yi = pos[4 * i + 1];
+      const float zi = pos[4 * i + 2];
       for (const std::uint32_t entry : list.neighbors_of(i)) {
         const std::uint32_t j = entry >> VerletList::shift_bits;
-        const Vec3& s = shifts[entry & VerletList::shift_mask];
-        const double dx = xi - p.x[j] + s.x;
-        const double dy = yi - p.y[j] + s.y;
-        const double dz = zi - p.z[j] + s.z;
+        const float* s = &shifts[3 * (entry & VerletList::shift_mask)];
+        const float dx = xi - pos[4 * j] + s[0];
+        const float dy = yi - pos[4 * j + 1] + s[1];
+        const float dz = zi - pos[4 * j + 2] + s[2];
         if (dx * dx + dy * dy + dz * dz < range2) found.push_back({static_cast<std::uint32_t>(i), entry});
       }
     }
@@ -68,6 +94,7 @@ PairSums PairForces::compute(System& system, const VerletList& list, const Norma
   std::fill(p.fy.begin(), p.fy.end(), 0.0);
   std::fill(p.fz.begin(), p.fz.end(), 0.0);
   const auto shifts = shift_table(system.box.length());
+  const double range2 = law.range() * law.range();
   PairSums sums;
   for (const auto& found : in_range_) {
     for (const InRange pair : found) {
@@ -77,7 +104,9 @@ PairSums PairForces::compute(System& system, const VerletList& list, const Norma
       const double dx = p.x[i] - p.x[j] + s.x;
       const double dy = p.y[i] - p.y[j] + s.y;
       const double dz = p.z[i] - p.z[j] + s.z;
-      const double r = std::sqrt(dx * dx + dy * dy + dz * dz);
+      const double r2 = dx * dx + dy * dy + dz * dz;
+      if (r2 >= range2) continue;  // pre-selected with a margin
+      const double r = std::sqrt(r2);
       const double inv_r = 1.0 / r;
       const PairForce f = law.evaluate(r, [&] {
         return ((p.vx[i] - p.vx[j]) * dx + (p.vy[i] - p.vy[j]) * dy + (p.vz[i] - p.vz[j]) * dz) * inv_r;

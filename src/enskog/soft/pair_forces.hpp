@@ -1,6 +1,7 @@
 // The one pair loop of the soft-sphere engine. It runs in two passes over the Verlet
 // list: a read-only search for the pairs inside the interaction range (threaded over
-// rows; at T = 1 only a few per cent of listed pairs touch), then the contact law on
+// rows, on single-precision copies of the positions; at T = 1 only a few per cent of
+// listed pairs touch), then the contact law, in double precision, on
 // those pairs alone, which accumulates forces and, in the same pass, the virial sums
 // the pressure observers need (eqs 27-28). The second pass runs in a fixed order, so
 // the result does not depend on the thread count's scheduling.
@@ -37,11 +38,17 @@ class PairForces {
     std::uint32_t i;
     std::uint32_t entry;  // the Verlet-list entry: j and shift code
   };
+  void pack_positions(const System& system);
   void find_pairs_in_range(const System& system, const VerletList& list, double range);
 
   int threads_;
   std::vector<std::vector<InRange>> in_range_;  // one per thread, concatenated in order
   std::vector<std::size_t> row_split_;
+  // Positions as packed single-precision x, y, z, pad: the range search loads one
+  // 16-byte record per neighbour instead of three doubles from three arrays. It only
+  // pre-selects pairs (with a margin far above float round-off); the force pass
+  // decides in double precision.
+  std::vector<float> packed_;
 };
 
 }  // namespace enskog

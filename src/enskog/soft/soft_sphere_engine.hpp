@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <vector>
 
 #include "enskog/contact/normal_contact_law.hpp"
 #include "enskog/core/system.hpp"
@@ -22,6 +23,7 @@ struct SoftEngineSettings {
 
 class SoftSphereEngine {
  public:
+
   // Builds the neighbour list and evaluates the initial forces.
   SoftSphereEngine(System& system, const NormalContactLaw& law, const SoftEngineSettings& settings, Driver& driver);
 
@@ -50,7 +52,9 @@ class SoftSphereEngine {
   PairForces forces_;
   PairSums pair_sums_;
   double kinetic_energy_ = 0.0;
-  double max_displacement2_ = 0.0;
+  bool needs_rebuild_ = false;  // set by the drift loop
+  std::vector<double> chunk_sums_;  // one per thread, summed in chunk order
+  std::vector<int> chunk_flags_;
   std::uint64_t steps_ = 0;
 };
 
