@@ -3,8 +3,10 @@
 # on the paper's system: phi = 0.54, e = 0.9, K = 7e4, dt = 1e-4, T = 1, rescaling every
 # step, FCC start; both timed over the steps after an equilibration, on this machine, in
 # this run. Prints particle-steps per second of each and the ratio; for N >= 32000 also
-# enskog on 2 threads and its speed-up.
-# usage: bench/compare_lammps.sh [N ...]   (N = 4 c^3; default: 500 32000 256000)
+# enskog on 2 threads and its speed-up. This machine's speed wanders by 10-30 % from
+# minute to minute, so each code runs REPEATS times (default 3), alternating, and the
+# best rate of each is reported.
+# usage: [REPEATS=3] bench/compare_lammps.sh [N ...]   (N = 4 c^3; default: 500 32000 256000)
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 root=$(cd "$here/.." && pwd)
@@ -23,22 +25,32 @@ for n in "${sizes[@]}"; do
   c=$(awk -v n="$n" 'BEGIN { printf "%d", (n / 4) ^ (1 / 3) + 0.5 }')
   # Enough steps for a few seconds of LAMMPS at each size.
   if ((n <= 4000)); then neq=20000 nprod=100000; elif ((n <= 32000)); then neq=2000 nprod=5000; else neq=500 nprod=1000; fi
-  (cd "$work" && lmp -in "$here/lammps/in.enskog_bench" -log "lammps_$n.log" -screen none -var c "$c" -var rho "$rho" \
-     -var kn "$kn" -var gamman "$gamman" -var seed 4242 -var neq "$neq" -var nprod "$nprod")
-  # The last "Performance" line belongs to the production run.
-  lammps_rate=$(awk -v n="$n" '/^Performance:/ { r = $(NF - 1) } END { printf "%.4g", r * n }' "$work/lammps_$n.log")
+  lammps_rate() {
+    (cd "$work" && lmp -in "$here/lammps/in.enskog_bench" -log "lammps_$n.log" -screen none -var c "$c" -var rho "$rho" \
+       -var kn "$kn" -var gamman "$gamman" -var seed 4242 -var neq "$neq" -var nprod "$nprod")
+    # The last "Performance" line belongs to the production run.
+    awk -v n="$n" '/^Performance:/ { r = $(NF - 1) } END { printf "%.4g", r * n }' "$work/lammps_$n.log"
+  }
   enskog_rate() {
     "$enskog" run "$root/examples/paper_dense_inelastic.toml" --out "$work/enskog_${n}_$1" --force --quiet \
       --set system.n_particles="$n" --set run.equilibration_steps="$neq" --set run.steps="$nprod" \
       --set run.threads="$1" --set measure.histogram_times=[] --set measure.rdf_every=0 >/dev/null
     awk -F: '/particle_steps_per_second/ { gsub(/[ ,]/, "", $2); printf "%.4g", $2 }' "$work/enskog_${n}_$1/summary.json"
   }
-  one=$(enskog_rate 1)
+  best() { awk -v a="$1" -v b="$2" 'BEGIN { print (a + 0 > b + 0) ? a : b }'; }
+  lammps=0 one=0 two=0
+  for ((r = 0; r < ${REPEATS:-3}; r++)); do
+    lammps=$(best "$lammps" "$(lammps_rate)")
+    one=$(best "$one" "$(enskog_rate 1)")
+    ((n >= 32000)) && two=$(best "$two" "$(enskog_rate 2)")
+  done
+  lammps_rate=$lammps
   ratio=$(awk -v a="$one" -v b="$lammps_rate" 'BEGIN { printf "%.2f", a / b }')
-  two="-" speedup="-"
+  speedup="-"
   if ((n >= 32000)); then
-    two=$(enskog_rate 2)
     speedup=$(awk -v a="$two" -v b="$one" 'BEGIN { printf "%.2f", a / b }')
+  else
+    two="-"
   fi
   printf "%8s %14s %14s %7s %16s %8s\n" "$n" "$one" "$lammps_rate" "$ratio" "$two" "$speedup"
 done

@@ -87,46 +87,65 @@ void PairForces::find_pairs_in_range(const System& system, const VerletList& lis
   for (std::size_t k = 0; k < t; ++k) search(k);
 }
 
+namespace {
+
+// The contact law on one listed pair, accumulated into the forces and the sums; the
+// only place where a pair's force is evaluated. Returns without effect for a pair
+// outside the range.
+inline void add_pair(Particles& p, const std::array<Vec3, 27>& shifts, const NormalContactLaw& law, double range2,
+                     std::uint32_t i, std::uint32_t entry, PairSums& sums) {
+  const std::uint32_t j = entry >> VerletList::shift_bits;
+  const Vec3& s = shifts[entry & VerletList::shift_mask];
+  const double dx = p.x[i] - p.x[j] + s.x;
+  const double dy = p.y[i] - p.y[j] + s.y;
+  const double dz = p.z[i] - p.z[j] + s.z;
+  const double r2 = dx * dx + dy * dy + dz * dz;
+  if (r2 >= range2) return;
+  const double r = std::sqrt(r2);
+  const double inv_r = 1.0 / r;
+  const PairForce f = law.evaluate(r, [&] {
+    return ((p.vx[i] - p.vx[j]) * dx + (p.vy[i] - p.vy[j]) * dy + (p.vz[i] - p.vz[j]) * dz) * inv_r;
+  });
+  const double overlap = law.diameter - r;
+  if (overlap > 0.0) {
+    ++sums.contacts;
+    sums.max_overlap = std::max(sums.max_overlap, overlap);
+  }
+  sums.virial_contact += f.contact * r;
+  sums.virial_cohesive += f.cohesive * r;
+  sums.potential += law.potential(r);
+  const double scale = (f.contact + f.cohesive) * inv_r;
+  p.fx[i] += scale * dx;
+  p.fy[i] += scale * dy;
+  p.fz[i] += scale * dz;
+  p.fx[j] -= scale * dx;
+  p.fy[j] -= scale * dy;
+  p.fz[j] -= scale * dz;
+}
+
+}  // namespace
+
 PairSums PairForces::compute(System& system, const VerletList& list, const NormalContactLaw& law) {
   auto& p = system.particles;
+  const auto shifts = shift_table(system.box.length());
+  const double range2 = law.range() * law.range();
+  PairSums sums;
+  if (threads_ == 1) {
+    // One thread: a single fused pass over the list costs fewer instructions.
+    std::fill(p.fx.begin(), p.fx.end(), 0.0);
+    std::fill(p.fy.begin(), p.fy.end(), 0.0);
+    std::fill(p.fz.begin(), p.fz.end(), 0.0);
+    for (std::uint32_t i = 0; i < p.size(); ++i) {
+      for (const std::uint32_t entry : list.neighbors_of(i)) add_pair(p, shifts, law, range2, i, entry, sums);
+    }
+    return sums;
+  }
   find_pairs_in_range(system, list, law.range());
   std::fill(p.fx.begin(), p.fx.end(), 0.0);
   std::fill(p.fy.begin(), p.fy.end(), 0.0);
   std::fill(p.fz.begin(), p.fz.end(), 0.0);
-  const auto shifts = shift_table(system.box.length());
-  const double range2 = law.range() * law.range();
-  PairSums sums;
   for (const auto& found : in_range_) {
-    for (const InRange pair : found) {
-      const std::uint32_t i = pair.i;
-      const std::uint32_t j = pair.entry >> VerletList::shift_bits;
-      const Vec3& s = shifts[pair.entry & VerletList::shift_mask];
-      const double dx = p.x[i] - p.x[j] + s.x;
-      const double dy = p.y[i] - p.y[j] + s.y;
-      const double dz = p.z[i] - p.z[j] + s.z;
-      const double r2 = dx * dx + dy * dy + dz * dz;
-      if (r2 >= range2) continue;  // pre-selected with a margin
-      const double r = std::sqrt(r2);
-      const double inv_r = 1.0 / r;
-      const PairForce f = law.evaluate(r, [&] {
-        return ((p.vx[i] - p.vx[j]) * dx + (p.vy[i] - p.vy[j]) * dy + (p.vz[i] - p.vz[j]) * dz) * inv_r;
-      });
-      const double overlap = law.diameter - r;
-      if (overlap > 0.0) {
-        ++sums.contacts;
-        sums.max_overlap = std::max(sums.max_overlap, overlap);
-      }
-      sums.virial_contact += f.contact * r;
-      sums.virial_cohesive += f.cohesive * r;
-      sums.potential += law.potential(r);
-      const double scale = (f.contact + f.cohesive) * inv_r;
-      p.fx[i] += scale * dx;
-      p.fy[i] += scale * dy;
-      p.fz[i] += scale * dz;
-      p.fx[j] -= scale * dx;
-      p.fy[j] -= scale * dy;
-      p.fz[j] -= scale * dz;
-    }
+    for (const InRange pair : found) add_pair(p, shifts, law, range2, pair.i, pair.entry, sums);
   }
   return sums;
 }

@@ -1,10 +1,11 @@
-// The one pair loop of the soft-sphere engine. It runs in two passes over the Verlet
-// list: a read-only search for the pairs inside the interaction range (threaded over
+// The one pair loop of the soft-sphere engine. On one thread it is a single pass over
+// the Verlet list. On several it runs in two passes: a read-only search for the pairs
+// inside the interaction range (threaded over
 // rows, on single-precision copies of the positions; at T = 1 only a few per cent of
 // listed pairs touch), then the contact law, in double precision, on
 // those pairs alone, which accumulates forces and, in the same pass, the virial sums
-// the pressure observers need (eqs 27-28). The second pass runs in a fixed order, so
-// the result does not depend on the thread count's scheduling.
+// the pressure observers need (eqs 27-28). Both visit pairs in list order, so the
+// forces do not depend on the thread count or on scheduling.
 #pragma once
 
 #include <cstddef>
