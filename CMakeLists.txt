@@ -9,6 +9,13 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 option(ENSKOG_BUILD_TESTS "Build the test suite" ON)
 option(ENSKOG_BUILD_BENCH "Build the benchmarks" ON)
 
+# The hot loops need SSE4 (x86-64-v2, every x86-64 CPU since 2009) to vectorise their
+# displacement checks; ENSKOG_ARCH=native or x86-64-v3 (AVX2) goes further, "" turns it off.
+set(ENSKOG_ARCH "x86-64-v2" CACHE STRING "Target architecture for -march on x86-64 (empty: compiler default)")
+if(ENSKOG_ARCH AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
+  add_compile_options(-march=${ENSKOG_ARCH})
+endif()
+
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 find_package(fmt REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)

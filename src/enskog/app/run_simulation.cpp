@@ -133,8 +133,12 @@ nlohmann::json run_simulation(const RunConfig& config, const RunOptions& options
   observe(0);
   if (equilibration == 0) driver->end_equilibration();
   std::chrono::steady_clock::time_point measure_start = std::chrono::steady_clock::now();
-  for (std::uint64_t step = 1; step <= total; ++step) {
-    engine.step();
+  // Advance to the next sample or to the end of equilibration, whichever comes first.
+  for (std::uint64_t step = 0; step < total;) {
+    std::uint64_t next = std::min(total, (step / every + 1) * every);
+    if (step < equilibration) next = std::min(next, equilibration);
+    engine.advance(next - step);
+    step = next;
     if (step % every == 0) {
       observe(step);
       progress.update(step, system.time, thermo_ref.last().y);

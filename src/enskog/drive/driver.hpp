@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <nlohmann/json.hpp>
 #include <string>
 
@@ -17,6 +18,12 @@ class Driver {
   virtual ~Driver() = default;
   // Called after the second half kick; kinetic_energy is that of the velocities now.
   virtual void apply(System& system, double dt, double kinetic_energy) = 0;
+  // A driver whose action this step is only a common factor on all velocities returns
+  // it here (and must then do exactly that in apply); the engine then folds the factor
+  // into its next pass over the particles instead of calling apply. Others return none.
+  [[nodiscard]] virtual std::optional<double> velocity_scale(std::size_t /*n*/, double /*kinetic_energy*/) const {
+    return std::nullopt;
+  }
   // Called once when the measured part of the run begins (tuning drivers freeze here).
   virtual void end_equilibration() {}
   // Name and parameters (as used, after any tuning) for summary.json.

@@ -13,15 +13,17 @@ class RescaleDriver final : public Driver {
   explicit RescaleDriver(double temperature) : temperature_(temperature) {}
 
   void apply(System& system, double /*dt*/, double kinetic_energy) override {
-    if (kinetic_energy <= 0.0) return;
-    const double factor =
-        std::sqrt(1.5 * static_cast<double>(system.size()) * temperature_ / kinetic_energy);
+    const double factor = *velocity_scale(system.size(), kinetic_energy);
     auto& p = system.particles;
     for (std::size_t i = 0; i < p.size(); ++i) {
       p.vx[i] *= factor;
       p.vy[i] *= factor;
       p.vz[i] *= factor;
     }
+  }
+  [[nodiscard]] std::optional<double> velocity_scale(std::size_t n, double kinetic_energy) const override {
+    if (kinetic_energy <= 0.0) return 1.0;
+    return std::sqrt(1.5 * static_cast<double>(n) * temperature_ / kinetic_energy);
   }
   [[nodiscard]] nlohmann::json describe() const override {
     return {{"kind", "rescale"}, {"temperature", temperature_}, {"interval_steps", 1}};

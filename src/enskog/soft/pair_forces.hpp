@@ -1,8 +1,7 @@
 // The one pair loop of the soft-sphere engine. On one thread it is a single pass over
 // the Verlet list. On several it runs in two passes: a read-only search for the pairs
 // inside the interaction range (threaded over
-// rows, on single-precision copies of the positions; at T = 1 only a few per cent of
-// listed pairs touch), then the contact law, in double precision, on
+// rows; at T = 1 only a few per cent of listed pairs touch), then the contact law on
 // those pairs alone, which accumulates forces and, in the same pass, the virial sums
 // the pressure observers need (eqs 27-28). Both visit pairs in list order, so the
 // forces do not depend on the thread count or on scheduling.
@@ -10,6 +9,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 #include "enskog/contact/normal_contact_law.hpp"
@@ -39,17 +39,14 @@ class PairForces {
     std::uint32_t i;
     std::uint32_t entry;  // the Verlet-list entry: j and shift code
   };
-  void pack_positions(const System& system);
+  void zero_forces(Particles& p) const;
+  void split_rows(const VerletList& list);
   void find_pairs_in_range(const System& system, const VerletList& list, double range);
 
   int threads_;
   std::vector<std::vector<InRange>> in_range_;  // one per thread, concatenated in order
-  std::vector<std::size_t> row_split_;
-  // Positions as packed single-precision x, y, z, pad: the range search loads one
-  // 16-byte record per neighbour instead of three doubles from three arrays. It only
-  // pre-selects pairs (with a margin far above float round-off); the force pass
-  // decides in double precision.
-  std::vector<float> packed_;
+  std::vector<std::size_t> row_split_;  // rows of each thread's search share
+  std::size_t split_for_build_ = std::numeric_limits<std::size_t>::max();
 };
 
 }  // namespace enskog

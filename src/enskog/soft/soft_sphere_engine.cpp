@@ -1,10 +1,84 @@
 #include "enskog/soft/soft_sphere_engine.hpp"
 
 #include <algorithm>
+#include <cstdint>
 
 #include "enskog/core/parallel.hpp"
 
 namespace enskog {
+
+namespace {
+
+// The per-particle loops as plain functions over restrict pointers with scalar
+// arguments: inside a closure capturing by reference the compiler must assume that
+// every store may alias a captured double, and the loops would not vectorise.
+struct VelocityArrays {
+  double* __restrict vx;
+  double* __restrict vy;
+  double* __restrict vz;
+};
+struct ForceArrays {
+  const double* __restrict fx;
+  const double* __restrict fy;
+  const double* __restrict fz;
+};
+
+// v = s (v + hp F) + h F;  x += dt v.  Returns 1 if a particle is now farther than
+// sqrt(limit2) from its position at the last list build.
+[[gnu::noinline]] int kick_drift(std::size_t begin, std::size_t end, VelocityArrays v, ForceArrays f, double* __restrict x,
+               double* __restrict y, double* __restrict z, const double* __restrict x0, const double* __restrict y0,
+               const double* __restrict z0, double hp, double scale, double h, double dt, double limit2) {
+  double* __restrict vx = v.vx;
+  double* __restrict vy = v.vy;
+  double* __restrict vz = v.vz;
+  const double* __restrict fx = f.fx;
+  const double* __restrict fy = f.fy;
+  const double* __restrict fz = f.fz;
+  std::int64_t flag = 0;  // as wide as a double, so the vectoriser can pair them
+  for (std::size_t i = begin; i < end; ++i) {
+    const double vxi = (vx[i] + hp * fx[i]) * scale + h * fx[i];
+    const double vyi = (vy[i] + hp * fy[i]) * scale + h * fy[i];
+    const double vzi = (vz[i] + hp * fz[i]) * scale + h * fz[i];
+    vx[i] = vxi;
+    vy[i] = vyi;
+    vz[i] = vzi;
+    const double xi = x[i] + dt * vxi;
+    const double yi = y[i] + dt * vyi;
+    const double zi = z[i] + dt * vzi;
+    x[i] = xi;
+    y[i] = yi;
+    z[i] = zi;
+    const double dx = xi - x0[i];
+    const double dy = yi - y0[i];
+    const double dz = zi - z0[i];
+    flag |= static_cast<std::int64_t>(dx * dx + dy * dy + dz * dz > limit2);
+  }
+  return flag != 0 ? 1 : 0;
+}
+
+// Sum of |v + h F|^2.
+[[gnu::noinline]] double kicked_speed2(std::size_t begin, std::size_t end, const double* __restrict vx, const double* __restrict vy,
+                     const double* __restrict vz, ForceArrays f, double h) {
+  double sum = 0.0;
+  for (std::size_t i = begin; i < end; ++i) {
+    const double a = vx[i] + h * f.fx[i];
+    const double b = vy[i] + h * f.fy[i];
+    const double c = vz[i] + h * f.fz[i];
+    sum += a * a + b * b + c * c;
+  }
+  return sum;
+}
+
+// v = s (v + h F).
+[[gnu::noinline]] void kick_scale(std::size_t begin, std::size_t end, VelocityArrays v, ForceArrays f, double h, double scale) {
+  for (std::size_t i = begin; i < end; ++i) {
+    v.vx[i] = (v.vx[i] + h * f.fx[i]) * scale;
+    v.vy[i] = (v.vy[i] + h * f.fy[i]) * scale;
+    v.vz[i] = (v.vz[i] + h * f.fz[i]) * scale;
+  }
+}
+
+}  // namespace
 
 SoftSphereEngine::SoftSphereEngine(System& system, const NormalContactLaw& law, const SoftEngineSettings& settings,
                                    Driver& driver)
@@ -20,11 +94,16 @@ SoftSphereEngine::SoftSphereEngine(System& system, const NormalContactLaw& law, 
   compute_forces();
 }
 
-void SoftSphereEngine::step() {
+void SoftSphereEngine::advance(std::uint64_t k) {
+  for (std::uint64_t n = 0; n < k; ++n) one_step();
+  synchronize();
+}
+
+void SoftSphereEngine::one_step() {
   half_kick_and_drift();
   update_neighbors_if_needed();
   compute_forces();
-  half_kick();
+  measure_half_kicked_energy();
   drive();
   system_.time += settings_.dt;
   ++steps_;
@@ -34,6 +113,9 @@ void SoftSphereEngine::half_kick_and_drift() {
   auto& p = system_.particles;
   const double dt = settings_.dt;
   const double h = 0.5 * dt / system_.mass;
+  // A pending second half kick and scale of the last step come first: v = s (v + hF).
+  const double hp = kick_pending_ ? h : 0.0;
+  const double scale = kick_pending_ ? pending_scale_ : 1.0;
   const double* x0 = neighbors_.reference_x().data();
   const double* y0 = neighbors_.reference_y().data();
   const double* z0 = neighbors_.reference_z().data();
@@ -41,22 +123,17 @@ void SoftSphereEngine::half_kick_and_drift() {
   // vectorisable where a running maximum would not be.
   const double limit2 = 0.25 * settings_.skin * settings_.skin;
   auto& moved_far = chunk_flags_;
+  const VelocityArrays v{p.vx.data(), p.vy.data(), p.vz.data()};
+  const ForceArrays f{p.fx.data(), p.fy.data(), p.fz.data()};
+  double* x = p.x.data();
+  double* y = p.y.data();
+  double* z = p.z.data();
   for_each_chunk(p.size(), settings_.threads, [&](std::size_t begin, std::size_t end, int k) {
-    int flag = 0;
-    for (std::size_t i = begin; i < end; ++i) {
-      p.vx[i] += h * p.fx[i];
-      p.vy[i] += h * p.fy[i];
-      p.vz[i] += h * p.fz[i];
-      p.x[i] += dt * p.vx[i];
-      p.y[i] += dt * p.vy[i];
-      p.z[i] += dt * p.vz[i];
-      const double dx = p.x[i] - x0[i];
-      const double dy = p.y[i] - y0[i];
-      const double dz = p.z[i] - z0[i];
-      flag |= static_cast<int>(dx * dx + dy * dy + dz * dz > limit2);
-    }
-    moved_far[static_cast<std::size_t>(k)] = flag;
+    moved_far[static_cast<std::size_t>(k)] =
+        kick_drift(begin, end, v, f, x, y, z, x0, y0, z0, hp, scale, h, dt, limit2);
   });
+  kick_pending_ = false;
+  pending_scale_ = 1.0;
   needs_rebuild_ = false;
   for (const int f : moved_far) needs_rebuild_ = needs_rebuild_ || f != 0;
 }
@@ -67,25 +144,40 @@ void SoftSphereEngine::update_neighbors_if_needed() {
 
 void SoftSphereEngine::compute_forces() { pair_sums_ = forces_.compute(system_, neighbors_, law_); }
 
-void SoftSphereEngine::half_kick() {
-  auto& p = system_.particles;
+void SoftSphereEngine::measure_half_kicked_energy() {
+  const auto& p = system_.particles;
   const double h = 0.5 * settings_.dt / system_.mass;
   auto& v2 = chunk_sums_;
+  const ForceArrays f{p.fx.data(), p.fy.data(), p.fz.data()};
   for_each_chunk(p.size(), settings_.threads, [&](std::size_t begin, std::size_t end, int k) {
-    double sum = 0.0;
-    for (std::size_t i = begin; i < end; ++i) {
-      p.vx[i] += h * p.fx[i];
-      p.vy[i] += h * p.fy[i];
-      p.vz[i] += h * p.fz[i];
-      sum += p.vx[i] * p.vx[i] + p.vy[i] * p.vy[i] + p.vz[i] * p.vz[i];
-    }
-    v2[static_cast<std::size_t>(k)] = sum;
+    v2[static_cast<std::size_t>(k)] = kicked_speed2(begin, end, p.vx.data(), p.vy.data(), p.vz.data(), f, h);
   });
   double total = 0.0;
   for (const double s : v2) total += s;  // chunk order: independent of scheduling
   kinetic_energy_ = 0.5 * system_.mass * total;
+  kick_pending_ = true;
 }
 
-void SoftSphereEngine::drive() { driver_.apply(system_, settings_.dt, kinetic_energy_); }
+void SoftSphereEngine::drive() {
+  if (const auto scale = driver_.velocity_scale(system_.size(), kinetic_energy_)) {
+    pending_scale_ = *scale;
+    return;
+  }
+  synchronize();
+  driver_.apply(system_, settings_.dt, kinetic_energy_);
+}
+
+void SoftSphereEngine::synchronize() {
+  if (!kick_pending_) return;
+  auto& p = system_.particles;
+  const double h = 0.5 * settings_.dt / system_.mass;
+  const double scale = pending_scale_;
+  const VelocityArrays v{p.vx.data(), p.vy.data(), p.vz.data()};
+  const ForceArrays f{p.fx.data(), p.fy.data(), p.fz.data()};
+  for_each_chunk(p.size(), settings_.threads,
+                 [&](std::size_t begin, std::size_t end, int /*k*/) { kick_scale(begin, end, v, f, h, scale); });
+  kick_pending_ = false;
+  pending_scale_ = 1.0;
+}
 
 }  // namespace enskog

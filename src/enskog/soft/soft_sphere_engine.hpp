@@ -1,6 +1,13 @@
 // The time-driven soft-sphere engine: velocity Verlet over the one pair loop, with a
 // Verlet neighbour list and a driver. step() reads as the list of what happens in one
 // time step; ARCHITECTURE.md describes the data flow.
+//
+// To save passes over memory, the second half kick and a driver that only rescales are
+// not written back at once: they stay pending and are folded into the next step's
+// drift loop, which then does v = s (v + h F) + h F in one go (bit-identical to doing
+// the three updates in turn). advance(k) runs k steps that way and leaves the
+// velocities synchronised at the end, as does step(); between calls the state is
+// always a plain velocity-Verlet state.
 #pragma once
 
 #include <cstdint>
@@ -27,7 +34,9 @@ class SoftSphereEngine {
   // Builds the neighbour list and evaluates the initial forces.
   SoftSphereEngine(System& system, const NormalContactLaw& law, const SoftEngineSettings& settings, Driver& driver);
 
-  void step();
+  void step() { advance(1); }
+  // k steps; velocities are synchronised (full-step, driver applied) on return.
+  void advance(std::uint64_t k);
 
   [[nodiscard]] const PairSums& pair_sums() const { return pair_sums_; }
   // Kinetic energy after the second half kick of the last step, before the driver.
@@ -38,11 +47,14 @@ class SoftSphereEngine {
   [[nodiscard]] double dt() const { return settings_.dt; }
 
  private:
-  void half_kick_and_drift();
+  void one_step();
+  void half_kick_and_drift();          // also finishes a pending kick and scale
   void update_neighbors_if_needed();
   void compute_forces();
-  void half_kick();
-  void drive();
+  void measure_half_kicked_energy();    // kinetic energy of v + h F, without storing it
+  void drive();                         // a pure rescale stays pending; others act now
+  void synchronize();                   // writes a pending kick and scale into v
+
 
   System& system_;
   NormalContactLaw law_;
@@ -53,6 +65,8 @@ class SoftSphereEngine {
   PairSums pair_sums_;
   double kinetic_energy_ = 0.0;
   bool needs_rebuild_ = false;  // set by the drift loop
+  bool kick_pending_ = false;    // v lacks the second half kick h F ...
+  double pending_scale_ = 1.0;   // ... and then the driver's factor
   std::vector<double> chunk_sums_;  // one per thread, summed in chunk order
   std::vector<int> chunk_flags_;
   std::uint64_t steps_ = 0;
