@@ -1,15 +1,16 @@
-// The one pair loop of the soft-sphere engine. On one thread it is a single pass over
-// the Verlet list. On several it runs in two passes: a read-only search for the pairs
-// inside the interaction range (threaded over
-// rows; at T = 1 only a few per cent of listed pairs touch), then the contact law on
-// those pairs alone, which accumulates forces and, in the same pass, the virial sums
-// the pressure observers need (eqs 27-28). Both visit pairs in list order, so the
-// forces do not depend on the thread count or on scheduling.
+// The one pair loop of the soft-sphere engine: one pass over the half Verlet list that
+// evaluates the contact law for each pair in range, accumulates the forces and, in the
+// same pass, the virial sums the pressure observers need (eqs 27-28).
+//
+// Threads each own a contiguous block of particles (the same blocks as the integrator's
+// loops) and walk their own rows. A pair whose partner j lies in a later block is not
+// written there; its force goes to a small per-thread buffer that j's owner adds after
+// all threads are done. The store is sorted by cell, so such pairs are few. Sums are
+// combined in thread order, so results are deterministic for a given thread count.
 #pragma once
 
 #include <cstddef>
 #include <cstdint>
-#include <limits>
 #include <vector>
 
 #include "enskog/contact/normal_contact_law.hpp"
@@ -26,6 +27,12 @@ struct PairSums {
   std::size_t contacts = 0;
 };
 
+// A force on j found by the owner of i, for j's owner to add.
+struct DeferredForce {
+  std::uint32_t j;
+  double fx, fy, fz;  // to be subtracted from j's force
+};
+
 class PairForces {
  public:
   explicit PairForces(int threads = 1);
@@ -35,18 +42,9 @@ class PairForces {
   [[nodiscard]] int threads() const { return threads_; }
 
  private:
-  struct InRange {
-    std::uint32_t i;
-    std::uint32_t entry;  // the Verlet-list entry: j and shift code
-  };
-  void zero_forces(Particles& p) const;
-  void split_rows(const VerletList& list);
-  void find_pairs_in_range(const System& system, const VerletList& list, double range);
-
   int threads_;
-  std::vector<std::vector<InRange>> in_range_;  // one per thread, concatenated in order
-  std::vector<std::size_t> row_split_;  // rows of each thread's search share
-  std::size_t split_for_build_ = std::numeric_limits<std::size_t>::max();
+  std::vector<std::vector<DeferredForce>> deferred_;  // one per thread
+  std::vector<PairSums> partial_;                     // one per thread
 };
 
 }  // namespace enskog
