@@ -81,6 +81,21 @@ INSTANTIATE_TEST_SUITE_P(States, SearchAgreement,
                          ::testing::Values(std::make_tuple(0.1, false), std::make_tuple(0.3, false),
                                            std::make_tuple(0.45, true), std::make_tuple(0.6, true)));
 
+TEST(VerletList, ThreadedBuildEqualsSerialBuild) {
+  System a = make_positions("random", 2048, 0.5, 2.0, 13);
+  System b = a;
+  VerletList serial(2.0, 0.2, true, 1);
+  VerletList threaded(2.0, 0.2, true, 2);
+  serial.build(a);
+  threaded.build(b);
+  ASSERT_EQ(serial.pair_count(), threaded.pair_count());
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    const auto r1 = serial.neighbors_of(i);
+    const auto r2 = threaded.neighbors_of(i);
+    ASSERT_TRUE(std::equal(r1.begin(), r1.end(), r2.begin(), r2.end())) << "row " << i;
+  }
+}
+
 TEST(VerletList, RebuildCriterionIsHalfTheSkin) {
   System s = random_gas(200, 0.2, 1);
   VerletList list(2.0, 0.4);

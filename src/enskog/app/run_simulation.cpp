@@ -1,5 +1,6 @@
 #include "enskog/app/run_simulation.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <fmt/format.h>
@@ -35,6 +36,13 @@ double random_acceleration_guess(const RunConfig& c, const System& s) {
   const double omega = 4.0 * n * s.diameter * s.diameter * g0 * std::sqrt(std::numbers::pi * t / s.mass);
   const double e = c.contact.restitution;
   return std::sqrt(3.0 * (1.0 - e * e) * omega * t / (s.mass * c.run.dt));
+}
+
+// Below about 8000 particles per thread the threads' start-up and barriers cost more
+// than they save (measured at N = 500: 2 threads run at a quarter of 1 thread's speed).
+int threads_to_use(std::int64_t requested, std::size_t particles) {
+  const auto useful = static_cast<std::int64_t>(std::max<std::size_t>(1, particles / 8000));
+  return static_cast<int>(std::min(requested, useful));
 }
 
 nlohmann::json toml_to_json(const toml::table& table) {
@@ -97,7 +105,7 @@ nlohmann::json run_simulation(const RunConfig& config, const RunOptions& options
   SoftEngineSettings engine_settings;
   engine_settings.dt = config.run.dt;
   engine_settings.skin = config.run.skin;
-  engine_settings.threads = static_cast<int>(config.run.threads);
+  engine_settings.threads = threads_to_use(config.run.threads, system.size());
   SoftSphereEngine engine(system, law, engine_settings, *driver);
 
   write_file_atomically(options.out_dir / "config.toml", [&] {
@@ -179,6 +187,7 @@ nlohmann::json run_simulation(const RunConfig& config, const RunOptions& options
       {"wall_seconds", wall},
       {"measured_steps", config.run.steps},
       {"threads", config.run.threads},
+      {"threads_used", engine_settings.threads},
       {"particle_steps_per_second",
        wall > 0.0 ? static_cast<double>(config.run.steps) * static_cast<double>(system.size()) / wall : 0.0},
   };

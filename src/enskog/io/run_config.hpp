@@ -35,7 +35,7 @@ struct RunSettings {
   std::int64_t steps = 100000;
   std::int64_t sample_every = 100;
   std::int64_t seed = 1;
-  double skin = 0.2;
+  double skin = 0.1;  // measured fastest at phi = 0.3 and 0.54 (bench/)
   std::int64_t threads = 1;
 };
 

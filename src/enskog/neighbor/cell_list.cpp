@@ -14,13 +14,11 @@ CellList::CellList(const System& system, double min_cell_size) {
   if (!usable(length, min_cell_size)) throw Error("cell list: box too small for its cell size");
   cells_per_side_ = static_cast<int>(length / min_cell_size);
   const auto nc = static_cast<std::size_t>(cells_per_side_);
-  const double inv_cell = static_cast<double>(cells_per_side_) / length;
+  inv_cell_ = static_cast<double>(cells_per_side_) / length;
   const auto& p = system.particles;
   const std::size_t n = p.size();
   const auto cell_of = [&](std::size_t i) {
-    const auto c = [&](double x) {
-      return std::min(static_cast<std::size_t>(x * inv_cell), nc - 1);
-    };
+    const auto c = [&](double x) { return static_cast<std::size_t>(cell_coordinate(x)); };
     return c(p.x[i]) + nc * (c(p.y[i]) + nc * c(p.z[i]));
   };
   // Counting sort of particles by cell.

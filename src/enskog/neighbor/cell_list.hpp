@@ -4,6 +4,7 @@
 // naive search.
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 #include <vector>
 
@@ -20,6 +21,10 @@ class CellList {
     return static_cast<int>(box_length / min_cell_size) >= 3;
   }
   [[nodiscard]] int cells_per_side() const { return cells_per_side_; }
+  // The cell coordinate (0 .. cells_per_side - 1) of a wrapped coordinate.
+  [[nodiscard]] int cell_coordinate(double x) const {
+    return std::min(static_cast<int>(x * inv_cell_), cells_per_side_ - 1);
+  }
   // Particle indices in cell order: the particles of cell c are
   // order()[cell_start()[c] .. cell_start()[c+1]).
   [[nodiscard]] const std::vector<std::uint32_t>& order() const { return order_; }
@@ -30,6 +35,7 @@ class CellList {
 
  private:
   int cells_per_side_ = 0;
+  double inv_cell_ = 0.0;
   std::vector<std::uint32_t> order_;
   std::vector<std::uint32_t> cell_start_;
 };

@@ -1,20 +1,26 @@
 #include "enskog/neighbor/verlet_list.hpp"
 
 #include <algorithm>
+#include <array>
 
 #include "enskog/core/error.hpp"
+#include "enskog/core/parallel.hpp"
 #include "enskog/neighbor/cell_list.hpp"
+#include "enskog/neighbor/periodic_shift.hpp"
 
 namespace enskog {
 
 namespace {
 
 // Applies the permutation `order` (new index -> old index) to every array of the store.
-void reorder(Particles& p, const std::vector<std::uint32_t>& order) {
-  std::vector<double> tmp(p.size());
-  for (auto* a : {&p.x, &p.y, &p.z, &p.vx, &p.vy, &p.vz, &p.fx, &p.fy, &p.fz}) {
-    for (std::size_t k = 0; k < order.size(); ++k) tmp[k] = (*a)[order[k]];
-    a->swap(tmp);
+void reorder(Particles& p, const std::vector<std::uint32_t>& order, int threads) {
+  std::array<std::vector<double>*, 9> arrays{&p.x, &p.y, &p.z, &p.vx, &p.vy, &p.vz, &p.fx, &p.fy, &p.fz};
+#pragma omp parallel for schedule(static, 1) num_threads(threads) if (threads > 1)
+  for (std::size_t a = 0; a < arrays.size(); ++a) {
+    std::vector<double> tmp(order.size());
+    const auto& src = *arrays[a];
+    for (std::size_t k = 0; k < order.size(); ++k) tmp[k] = src[order[k]];
+    arrays[a]->swap(tmp);
   }
   std::vector<std::uint32_t> ids(p.size());
   for (std::size_t k = 0; k < order.size(); ++k) ids[k] = p.id[order[k]];
@@ -23,8 +29,8 @@ void reorder(Particles& p, const std::vector<std::uint32_t>& order) {
 
 }  // namespace
 
-VerletList::VerletList(double cutoff, double skin, bool sort_by_cell)
-    : cutoff_(cutoff), skin_(skin), sort_by_cell_(sort_by_cell) {
+VerletList::VerletList(double cutoff, double skin, bool sort_by_cell, int threads)
+    : cutoff_(cutoff), skin_(skin), sort_by_cell_(sort_by_cell), threads_(std::max(threads, 1)) {
   if (!(cutoff > 0.0) || !(skin >= 0.0)) throw Error("Verlet list: cutoff must be > 0 and skin >= 0");
 }
 
@@ -36,14 +42,87 @@ void VerletList::build(System& system) {
     throw Error("Verlet list: cutoff + skin = " + std::to_string(list_range) +
                 " exceeds half the box length " + std::to_string(0.5 * system.box.length()));
   }
-  for (std::size_t i = 0; i < n; ++i) {
-    p.x[i] = system.box.wrap(p.x[i]);
-    p.y[i] = system.box.wrap(p.y[i]);
-    p.z[i] = system.box.wrap(p.z[i]);
-  }
+  for_each_chunk(n, threads_, [&](std::size_t begin, std::size_t end, int /*k*/) {
+    for (std::size_t i = begin; i < end; ++i) {
+      p.x[i] = system.box.wrap(p.x[i]);
+      p.y[i] = system.box.wrap(p.y[i]);
+      p.z[i] = system.box.wrap(p.z[i]);
+    }
+  });
   if (sort_by_cell_ && CellList::usable(system.box.length(), list_range)) {
-    reorder(p, CellList(system, list_range).order());
+    const CellList cells(system, list_range);
+    reorder(p, cells.order(), threads_);
+    build_rows_from_cells(system, cells, list_range);
+  } else {
+    build_rows_from_pairs(system, list_range);
   }
+  x0_ = p.x;
+  y0_ = p.y;
+  z0_ = p.z;
+  ++builds_;
+}
+
+void VerletList::build_rows_from_cells(const System& system, const CellList& cells, double list_range) {
+  // After the reorder, cell c holds the particles cell_start[c] .. cell_start[c+1] - 1.
+  const auto& p = system.particles;
+  const std::size_t n = p.size();
+  const int nc = cells.cells_per_side();
+  const auto& start = cells.cell_start();
+  const double length = system.box.length();
+  const double range2 = list_range * list_range;
+  offsets_.assign(n + 1, 0);
+  std::vector<std::vector<std::uint32_t>> rows(static_cast<std::size_t>(threads_));
+  std::vector<std::size_t> chunk_begin(static_cast<std::size_t>(threads_) + 1, n);
+  for_each_chunk(n, threads_, [&](std::size_t begin, std::size_t end, int k) {
+    auto& out = rows[static_cast<std::size_t>(k)];
+    out.clear();
+    chunk_begin[static_cast<std::size_t>(k)] = begin;
+    for (std::size_t i = begin; i < end; ++i) {
+      const int cx = cells.cell_coordinate(p.x[i]);
+      const int cy = cells.cell_coordinate(p.y[i]);
+      const int cz = cells.cell_coordinate(p.z[i]);
+      const std::size_t row_start = out.size();
+      for (int oz = -1; oz <= 1; ++oz) {
+        for (int oy = -1; oy <= 1; ++oy) {
+          for (int ox = -1; ox <= 1; ++ox) {
+            // Neighbour cell, wrapped, and the image shift of its particles.
+            const auto wrap = [nc](int c, int& shift) {
+              shift = c < 0 ? 1 : (c >= nc ? -1 : 0);
+              return c + shift * nc;
+            };
+            int sx = 0;
+            int sy = 0;
+            int sz = 0;
+            const int nx = wrap(cx + ox, sx);
+            const int ny = wrap(cy + oy, sy);
+            const int nz = wrap(cz + oz, sz);
+            const std::size_t c = static_cast<std::size_t>(nx + nc * (ny + nc * nz));
+            const double ix = p.x[i] + sx * length;  // r_ij = r_i - r_j + s L
+            const double iy = p.y[i] + sy * length;
+            const double iz = p.z[i] + sz * length;
+            const std::uint32_t code = shift_code(sx, sy, sz);
+            for (std::uint32_t j = std::max<std::uint32_t>(start[c], static_cast<std::uint32_t>(i) + 1); j < start[c + 1]; ++j) {
+              const double dx = ix - p.x[j];
+              const double dy = iy - p.y[j];
+              const double dz = iz - p.z[j];
+              if (dx * dx + dy * dy + dz * dz < range2) out.push_back((j << shift_bits) | code);
+            }
+          }
+        }
+      }
+      offsets_[i + 1] = static_cast<std::uint32_t>(out.size() - row_start);
+    }
+  });
+  for (std::size_t i = 0; i < n; ++i) offsets_[i + 1] += offsets_[i];
+  entries_.resize(offsets_[n]);
+  for_each_chunk(n, threads_, [&](std::size_t begin, std::size_t /*end*/, int k) {
+    const auto& out = rows[static_cast<std::size_t>(k)];
+    std::copy(out.begin(), out.end(), entries_.begin() + offsets_[begin]);
+  });
+}
+
+void VerletList::build_rows_from_pairs(const System& system, double list_range) {
+  const std::size_t n = system.size();
   // Pairs are stored under the lower index so that the rows are the half list.
   std::vector<std::uint32_t> count(n + 1, 0);
   std::vector<std::uint64_t> found;
@@ -64,10 +143,6 @@ void VerletList::build(System& system) {
   for (const std::uint64_t f : found) entries_[fill[f >> 32U]++] = static_cast<std::uint32_t>(f);
   // Ascending j within a row keeps the loads of the pair loop in order.
   for (std::size_t i = 0; i < n; ++i) std::sort(entries_.begin() + offsets_[i], entries_.begin() + offsets_[i + 1]);
-  x0_ = p.x;
-  y0_ = p.y;
-  z0_ = p.z;
-  ++builds_;
 }
 
 bool VerletList::needs_rebuild(const System& system) const {

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "enskog/core/system.hpp"
+#include "enskog/neighbor/cell_list.hpp"
 
 namespace enskog {
 
@@ -18,7 +19,8 @@ class VerletList {
   static constexpr std::uint32_t shift_bits = 5;
   static constexpr std::uint32_t shift_mask = (1U << shift_bits) - 1;
 
-  VerletList(double cutoff, double skin, bool sort_by_cell = true);
+  // threads: for the build (rows are built in parallel when the store is sorted by cell).
+  VerletList(double cutoff, double skin, bool sort_by_cell = true, int threads = 1);
 
   // Wraps positions, optionally reorders the store by cell, and rebuilds the list.
   void build(System& system);
@@ -39,9 +41,16 @@ class VerletList {
   [[nodiscard]] double skin() const { return skin_; }
 
  private:
+  // Rows straight from the cells of a store in cell order: each particle scans the 27
+  // cells around its own and keeps j > i. Rows are independent, so threads build them.
+  void build_rows_from_cells(const System& system, const CellList& cells, double list_range);
+  // Rows from any pair search (small boxes, unsorted stores).
+  void build_rows_from_pairs(const System& system, double list_range);
+
   double cutoff_;
   double skin_;
   bool sort_by_cell_;
+  int threads_;
   std::size_t builds_ = 0;
   std::vector<std::uint32_t> offsets_;
   std::vector<std::uint32_t> entries_;  // (j << shift_bits) | shift_code

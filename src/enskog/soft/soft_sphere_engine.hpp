@@ -23,7 +23,7 @@ namespace enskog {
 
 struct SoftEngineSettings {
   double dt = 1e-4;
-  double skin = 0.2;       // Verlet skin, in length units
+  double skin = 0.1;       // Verlet skin, in length units
   int threads = 1;
   bool sort_by_cell = true;
 };
