@@ -1,1 +1,5 @@
-# benchmarks added below
+# Kernel benchmarks (Google Benchmark); never part of the timed test suite.
+# The side-by-side comparison with LAMMPS is compare_lammps.sh beside this file.
+find_package(benchmark REQUIRED)
+add_executable(enskog_bench bench_step.cpp)
+target_link_libraries(enskog_bench PRIVATE enskog_lib benchmark::benchmark)

@@ -23,8 +23,9 @@ trap 'rm -rf "$work"' EXIT
 printf "%8s %14s %14s %7s %16s %8s\n" N enskog_1core lammps_1core ratio enskog_2threads speedup
 for n in "${sizes[@]}"; do
   c=$(awk -v n="$n" 'BEGIN { printf "%d", (n / 4) ^ (1 / 3) + 0.5 }')
-  # Enough steps for a few seconds of LAMMPS at each size.
-  if ((n <= 4000)); then neq=20000 nprod=100000; elif ((n <= 32000)); then neq=2000 nprod=5000; else neq=500 nprod=1000; fi
+  # Timed after the FCC start has melted: the number of contacts saturates by t = 0.3
+  # (3000 steps) at every N, y by t = 1. Then a few seconds of LAMMPS at each size.
+  if ((n <= 4000)); then neq=20000 nprod=100000; elif ((n <= 32000)); then neq=5000 nprod=5000; else neq=5000 nprod=1000; fi
   lammps_rate() {
     (cd "$work" && lmp -in "$here/lammps/in.enskog_bench" -log "lammps_$n.log" -screen none -var c "$c" -var rho "$rho" \
        -var kn "$kn" -var gamman "$gamman" -var seed 4242 -var neq "$neq" -var nprod "$nprod")

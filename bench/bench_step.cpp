@@ -1,0 +1,52 @@
+// Google Benchmark cases for the soft-sphere time step and the Verlet-list build on
+// the paper's system (phi = 0.54, e = 0.9, K = 7e4, rescaling). The side-by-side
+// comparison with LAMMPS is bench/compare_lammps.sh; these are for working on the
+// kernels. Reported as particle-steps per second (items_per_second).
+#include <benchmark/benchmark.h>
+
+#include "enskog/app/run_simulation.hpp"
+#include "enskog/drive/rescale_driver.hpp"
+#include "enskog/init/initial_state.hpp"
+#include "enskog/soft/soft_sphere_engine.hpp"
+
+namespace {
+
+using namespace enskog;
+
+System paper_system(std::size_t n) {
+  System s = make_positions("fcc", n, 0.54, 2.0, 1);
+  assign_maxwell_velocities(s, 1.0, 1);
+  return s;
+}
+
+NormalContactLaw paper_law(const System& s) {
+  ContactSettings c;
+  c.restitution = 0.9;
+  return make_contact_law(c, s.mass, s.diameter);
+}
+
+void BM_Step(benchmark::State& state) {
+  const auto n = static_cast<std::size_t>(state.range(0));
+  System s = paper_system(n);
+  RescaleDriver rescale(1.0);
+  SoftEngineSettings settings;
+  settings.threads = static_cast<int>(state.range(1));
+  SoftSphereEngine engine(s, paper_law(s), settings, rescale);
+  engine.advance(2000);  // leave the lattice before timing
+  for (auto _ : state) engine.advance(100);
+  state.SetItemsProcessed(state.iterations() * 100 * static_cast<std::int64_t>(n));
+}
+BENCHMARK(BM_Step)->Args({500, 1})->Args({32000, 1})->Args({32000, 2})->Unit(benchmark::kMillisecond);
+
+void BM_VerletBuild(benchmark::State& state) {
+  const auto n = static_cast<std::size_t>(state.range(0));
+  System s = paper_system(n);
+  VerletList list(2.0, 0.1, true, static_cast<int>(state.range(1)));
+  for (auto _ : state) list.build(s);
+  state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(n));
+}
+BENCHMARK(BM_VerletBuild)->Args({32000, 1})->Args({32000, 2})->Unit(benchmark::kMillisecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();
