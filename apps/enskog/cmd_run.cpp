@@ -1,7 +1,8 @@
 // `enskog run CONFIG.toml [--set key=value ...] [--out DIR] [--force]`
 #include <fmt/format.h>
-#include <memory>
 #include <unistd.h>
+
+#include <memory>
 
 #include "commands.hpp"
 #include "enskog/app/run_simulation.hpp"

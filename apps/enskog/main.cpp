@@ -1,7 +1,8 @@
 // enskog: the command-line front end. Each subcommand lives in its own file
 // (cmd_*.cpp) and registers itself here; this file only dispatches and reports errors.
-#include <CLI/CLI.hpp>
 #include <fmt/format.h>
+
+#include <CLI/CLI.hpp>
 
 #include "commands.hpp"
 #include "enskog/core/error.hpp"

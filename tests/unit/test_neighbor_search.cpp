@@ -38,8 +38,8 @@ System random_gas(std::size_t n, double phi, std::uint64_t seed) {
   s.box = Box(box_length_for(n, phi, 2.0));
   auto rng = make_rng(seed, RngStream::positions);
   for (std::size_t i = 0; i < n; ++i) {
-    s.particles.set_position(i, {uniform01(rng) * s.box.length(), uniform01(rng) * s.box.length(),
-                                 uniform01(rng) * s.box.length()});
+    s.particles.set_position(
+        i, {uniform01(rng) * s.box.length(), uniform01(rng) * s.box.length(), uniform01(rng) * s.box.length()});
   }
   return s;
 }

@@ -15,8 +15,9 @@ namespace {
 toml::table parse(const std::string& text) { return toml::parse(text); }
 
 TEST(RunConfig, DefaultsAndOverrides) {
-  const RunConfig c = parse_run_config(parse("[system]\nphi = 0.2\n"), {"contact.restitution=0.9", "drive.kind=none",
-                                                                        "run.steps=1e4", "measure.histogram_times=[0, 1.5]"});
+  const RunConfig c = parse_run_config(
+      parse("[system]\nphi = 0.2\n"),
+      {"contact.restitution=0.9", "drive.kind=none", "run.steps=1e4", "measure.histogram_times=[0, 1.5]"});
   EXPECT_DOUBLE_EQ(c.system.phi, 0.2);
   EXPECT_EQ(c.system.n_particles, 500);
   EXPECT_DOUBLE_EQ(c.contact.restitution, 0.9);

@@ -88,7 +88,8 @@ TEST(Virial, ThreadedPairLoopAgreesWithSerial) {
           s.particles.z.push_back((k + b[2]) * a);
         }
   const std::size_t n = s.particles.x.size();
-  for (auto* v : {&s.particles.vx, &s.particles.vy, &s.particles.vz, &s.particles.fx, &s.particles.fy, &s.particles.fz}) v->assign(n, 0.0);
+  for (auto* v : {&s.particles.vx, &s.particles.vy, &s.particles.vz, &s.particles.fx, &s.particles.fy, &s.particles.fz})
+    v->assign(n, 0.0);
   s.particles.id.resize(n);
   const NormalContactLaw law = paper_law(3e-12);
   VerletList list(law.range(), 0.2);

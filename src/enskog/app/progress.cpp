@@ -1,7 +1,8 @@
 #include "enskog/app/progress.hpp"
 
-#include <cstdio>
 #include <fmt/format.h>
+
+#include <cstdio>
 
 namespace enskog {
 

@@ -1,13 +1,14 @@
 #include "enskog/app/run_simulation.hpp"
 
+#include <fmt/format.h>
+#include <unistd.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <fmt/format.h>
 #include <memory>
 #include <numbers>
 #include <sstream>
-#include <unistd.h>
 #include <vector>
 
 #include "enskog/app/progress.hpp"
@@ -53,13 +54,16 @@ nlohmann::json toml_to_json(const toml::table& table) {
 
 void check_stability(const Sample& sample, const ThermoRow& row) {
   if (!std::isfinite(row.temperature) || !std::isfinite(row.y)) {
-    throw Error(fmt::format("run unstable at t = {:.4f}: non-finite temperature or pressure; "
-                            "likely run.dt too large for contact.stiffness", sample.time));
+    throw Error(
+        fmt::format("run unstable at t = {:.4f}: non-finite temperature or pressure; "
+                    "likely run.dt too large for contact.stiffness",
+                    sample.time));
   }
   if (row.max_overlap_over_d > 0.05) {
-    throw Error(fmt::format("run unstable at t = {:.4f}: overlap {:.3g} d exceeds 0.05 d; "
-                            "contact.stiffness too low for the temperature, or cohesion too strong",
-                            sample.time, row.max_overlap_over_d));
+    throw Error(
+        fmt::format("run unstable at t = {:.4f}: overlap {:.3g} d exceeds 0.05 d; "
+                    "contact.stiffness too low for the temperature, or cohesion too strong",
+                    sample.time, row.max_overlap_over_d));
   }
 }
 
@@ -118,9 +122,8 @@ nlohmann::json run_simulation(const RunConfig& config, const RunOptions& options
   ThermoObserver& thermo_ref = *thermo;
   std::vector<std::unique_ptr<Observer>> observers;
   observers.push_back(std::move(thermo));
-  observers.push_back(std::make_unique<VelocityHistogramObserver>(config.measure.histogram_times,
-                                                                  static_cast<int>(config.measure.histogram_bins),
-                                                                  system.mass));
+  observers.push_back(std::make_unique<VelocityHistogramObserver>(
+      config.measure.histogram_times, static_cast<int>(config.measure.histogram_bins), system.mass));
   const double rdf_max = config.measure.rdf_max > 0.0 ? config.measure.rdf_max
                                                       : std::min(3.0 * system.diameter, 0.5 * system.box.length());
   if (config.measure.rdf_every > 0) {
@@ -177,8 +180,8 @@ nlohmann::json run_simulation(const RunConfig& config, const RunOptions& options
       {"cohesion_outer_range", law.cohesion.active() ? config.contact.cohesion_range : 0.0},
       // eq 21: w = |U_min| / k_B T, and eq 23: F_vdW(Z0) / F_contact at an overlap of 0.005 d.
       {"cohesion_w", ad12 / (config.contact.z0 * config.drive.temperature)},
-      {"cohesion_force_ratio", ad12 / (config.contact.z0 * config.contact.z0) /
-                                   (0.005 * config.contact.stiffness * system.diameter)},
+      {"cohesion_force_ratio",
+       ad12 / (config.contact.z0 * config.contact.z0) / (0.005 * config.contact.stiffness * system.diameter)},
   };
   summary["driver"] = driver->describe();
   summary["neighbor_list"] = {{"skin", config.run.skin}, {"builds", engine.neighbors().builds()}};

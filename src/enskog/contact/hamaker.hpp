@@ -10,8 +10,8 @@
 namespace enskog {
 
 struct HamakerCohesion {
-  double hamaker = 0.0;     // A
-  double diameter = 2.0;    // d
+  double hamaker = 0.0;        // A
+  double diameter = 2.0;       // d
   double inner_cutoff = 8e-6;  // Z0
   double outer_range = 0.2;    // Z_max: no cohesion beyond r = d + Z_max
 

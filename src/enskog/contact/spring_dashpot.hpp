@@ -20,8 +20,8 @@ struct SpringDashpot {
   static SpringDashpot from_restitution(double stiffness, double restitution, double reduced_mass,
                                         bool clamp_tensile = false) {
     const double le = std::log(restitution);
-    const double eta = 2.0 * std::sqrt(reduced_mass * stiffness) * (-le) /
-                       std::sqrt(std::numbers::pi * std::numbers::pi + le * le);
+    const double eta =
+        2.0 * std::sqrt(reduced_mass * stiffness) * (-le) / std::sqrt(std::numbers::pi * std::numbers::pi + le * le);
     return {stiffness, eta, clamp_tensile};
   }
 

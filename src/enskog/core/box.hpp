@@ -16,9 +16,7 @@ class Box {
   [[nodiscard]] double volume() const { return length_ * length_ * length_; }
 
   // Distance component folded into [-L/2, L/2].
-  [[nodiscard]] double minimum_image(double d) const {
-    return d - length_ * std::nearbyint(d * inv_length_);
-  }
+  [[nodiscard]] double minimum_image(double d) const { return d - length_ * std::nearbyint(d * inv_length_); }
   [[nodiscard]] Vec3 minimum_image(Vec3 d) const {
     return {minimum_image(d.x), minimum_image(d.y), minimum_image(d.z)};
   }

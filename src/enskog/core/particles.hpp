@@ -28,8 +28,16 @@ struct Particles {
 
   [[nodiscard]] Vec3 position(std::size_t i) const { return {x[i], y[i], z[i]}; }
   [[nodiscard]] Vec3 velocity(std::size_t i) const { return {vx[i], vy[i], vz[i]}; }
-  void set_position(std::size_t i, const Vec3& r) { x[i] = r.x; y[i] = r.y; z[i] = r.z; }
-  void set_velocity(std::size_t i, const Vec3& v) { vx[i] = v.x; vy[i] = v.y; vz[i] = v.z; }
+  void set_position(std::size_t i, const Vec3& r) {
+    x[i] = r.x;
+    y[i] = r.y;
+    z[i] = r.z;
+  }
+  void set_velocity(std::size_t i, const Vec3& v) {
+    vx[i] = v.x;
+    vy[i] = v.y;
+    vz[i] = v.z;
+  }
 };
 
 }  // namespace enskog

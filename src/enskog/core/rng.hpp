@@ -12,9 +12,7 @@ using Rng = pcg32;
 
 enum class RngStream : std::uint64_t { positions = 1, velocities = 2, driver = 3 };
 
-inline Rng make_rng(std::uint64_t seed, RngStream stream) {
-  return Rng(seed, static_cast<std::uint64_t>(stream));
-}
+inline Rng make_rng(std::uint64_t seed, RngStream stream) { return Rng(seed, static_cast<std::uint64_t>(stream)); }
 
 // Uniform double in [0, 1) from the top 53 bits of two draws.
 inline double uniform01(Rng& rng) {

@@ -24,8 +24,7 @@ Vec3 total_momentum(const System& s) {
 }
 
 double System::packing_fraction() const {
-  return static_cast<double>(size()) * std::numbers::pi / 6.0 * diameter * diameter * diameter /
-         box.volume();
+  return static_cast<double>(size()) * std::numbers::pi / 6.0 * diameter * diameter * diameter / box.volume();
 }
 
 double box_length_for(std::size_t n, double phi, double diameter) {

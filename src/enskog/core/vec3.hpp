@@ -12,15 +12,21 @@ struct Vec3 {
   double z = 0.0;
 
   constexpr Vec3& operator+=(const Vec3& o) {
-    x += o.x; y += o.y; z += o.z;
+    x += o.x;
+    y += o.y;
+    z += o.z;
     return *this;
   }
   constexpr Vec3& operator-=(const Vec3& o) {
-    x -= o.x; y -= o.y; z -= o.z;
+    x -= o.x;
+    y -= o.y;
+    z -= o.z;
     return *this;
   }
   constexpr Vec3& operator*=(double s) {
-    x *= s; y *= s; z *= s;
+    x *= s;
+    y *= s;
+    z *= s;
     return *this;
   }
 };

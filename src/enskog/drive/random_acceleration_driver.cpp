@@ -51,12 +51,9 @@ void RandomAccelerationDriver::apply(System& system, double dt, double kinetic_e
 }
 
 nlohmann::json RandomAccelerationDriver::describe() const {
-  return {{"kind", "random_acceleration"},
-          {"temperature", settings_.temperature},
-          {"amplitude", amplitude_},
-          {"amplitude_tuned", !settings_.amplitude.has_value()},
-          {"tune_updates", updates_},
-          {"tune_window_steps", settings_.tune_window}};
+  return {{"kind", "random_acceleration"}, {"temperature", settings_.temperature},
+          {"amplitude", amplitude_},       {"amplitude_tuned", !settings_.amplitude.has_value()},
+          {"tune_updates", updates_},      {"tune_window_steps", settings_.tune_window}};
 }
 
 }  // namespace enskog

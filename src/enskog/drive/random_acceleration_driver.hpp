@@ -16,9 +16,9 @@ namespace enskog {
 
 struct RandomAccelerationSettings {
   double temperature = 1.0;
-  std::optional<double> amplitude;  // fixed a; tuned when absent
-  double initial_amplitude = 1.0;   // starting guess for tuning
-  std::uint64_t tune_window = 2000; // steps averaged per tuning update
+  std::optional<double> amplitude;   // fixed a; tuned when absent
+  double initial_amplitude = 1.0;    // starting guess for tuning
+  std::uint64_t tune_window = 2000;  // steps averaged per tuning update
   std::uint64_t seed = 0;
 };
 

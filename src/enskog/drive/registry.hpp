@@ -15,14 +15,14 @@ namespace enskog {
 struct DriveSettings {
   std::string kind = "rescale";
   double temperature = 1.0;
-  std::optional<double> amplitude;     // random_acceleration: fixed a
-  std::uint64_t tune_window = 0;       // random_acceleration: steps per tuning update (0: auto)
+  std::optional<double> amplitude;  // random_acceleration: fixed a
+  std::uint64_t tune_window = 0;    // random_acceleration: steps per tuning update (0: auto)
 };
 
 // What a driver may need to know of the run besides its own settings.
 struct DriverContext {
   std::uint64_t seed = 0;
-  double initial_amplitude = 1.0;      // a first guess for tuned random acceleration
+  double initial_amplitude = 1.0;  // a first guess for tuned random acceleration
   std::uint64_t equilibration_steps = 0;
 };
 

@@ -49,17 +49,20 @@ System make_positions(const std::string& init, std::size_t n, double phi, double
 
 void place_fcc(System& system) {
   const std::size_t n = system.size();
-  if (!is_fcc_count(n)) throw Error("system.n_particles", std::to_string(n), "an FCC start needs N = 4 c^3 (32, 108, 256, 500, 864, ...)");
+  if (!is_fcc_count(n))
+    throw Error("system.n_particles", std::to_string(n), "an FCC start needs N = 4 c^3 (32, 108, 256, 500, 864, ...)");
   const auto c = static_cast<std::size_t>(std::llround(std::cbrt(static_cast<double>(n) / 4.0)));
   const double a = system.box.length() / static_cast<double>(c);
-  static constexpr double basis[4][3] = {{0.25, 0.25, 0.25}, {0.75, 0.75, 0.25}, {0.75, 0.25, 0.75}, {0.25, 0.75, 0.75}};
+  static constexpr double basis[4][3] = {
+      {0.25, 0.25, 0.25}, {0.75, 0.75, 0.25}, {0.75, 0.25, 0.75}, {0.25, 0.75, 0.75}};
   std::size_t k = 0;
   for (std::size_t iz = 0; iz < c; ++iz)
     for (std::size_t iy = 0; iy < c; ++iy)
       for (std::size_t ix = 0; ix < c; ++ix)
         for (const auto& b : basis)
-          system.particles.set_position(k++, {(static_cast<double>(ix) + b[0]) * a, (static_cast<double>(iy) + b[1]) * a,
-                                              (static_cast<double>(iz) + b[2]) * a});
+          system.particles.set_position(k++,
+                                        {(static_cast<double>(ix) + b[0]) * a, (static_cast<double>(iy) + b[1]) * a,
+                                         (static_cast<double>(iz) + b[2]) * a});
 }
 
 void place_random(System& system, std::uint64_t seed) {

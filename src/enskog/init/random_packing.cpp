@@ -83,7 +83,9 @@ void compress_random_packing(System& system, Rng& rng) {
     // leaves a gap of more than 8e-4 d at the true diameter.
     const bool converged = relax_overlaps(system, d, last ? 1e-4 * d : 0.01 * d, last ? 200000 : 20000);
     if (last) {
-      if (!converged) throw Error("system.phi", std::to_string(target), "random packing did not converge; use phi <= 0.60 or init = \"fcc\"");
+      if (!converged)
+        throw Error("system.phi", std::to_string(target),
+                    "random packing did not converge; use phi <= 0.60 or init = \"fcc\"");
       break;
     }
     d = std::min(final_diameter, d * 1.02);

@@ -1,8 +1,9 @@
 #include "enskog/io/atomic_file.hpp"
 
-#include <cstdio>
 #include <fcntl.h>
 #include <unistd.h>
+
+#include <cstdio>
 
 #include "enskog/core/error.hpp"
 

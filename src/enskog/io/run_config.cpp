@@ -59,9 +59,9 @@ class KeyReader {
     if (const auto* node = find(key)) {
       if (node->is_integer()) {
         out = node->as_integer()->get();
-      } else if (const auto* f = node->as_floating_point();
-                 f != nullptr && std::isfinite(f->get()) && std::trunc(f->get()) == f->get() &&
-                 std::fabs(f->get()) < 9.0e15) {
+      } else if (const auto* f = node->as_floating_point(); f != nullptr && std::isfinite(f->get()) &&
+                                                            std::trunc(f->get()) == f->get() &&
+                                                            std::fabs(f->get()) < 9.0e15) {
         out = static_cast<std::int64_t>(f->get());  // 1e5 is an integer too
       } else {
         throw Error(key, render(*node), "must be an integer");
@@ -93,7 +93,8 @@ class KeyReader {
       out.clear();
       for (const auto& item : *arr) {
         const auto v = item.value<double>();
-        if (!v || !(item.is_floating_point() || item.is_integer())) throw Error(key, render(*node), "must be an array of numbers");
+        if (!v || !(item.is_floating_point() || item.is_integer()))
+          throw Error(key, render(*node), "must be an array of numbers");
         out.push_back(*v);
       }
     }
@@ -177,30 +178,39 @@ void validate(const RunConfig& c, const KeyReader& keys) {
   const auto& run = c.run;
   const auto& mea = c.measure;
   constexpr std::int64_t max_particles = std::int64_t{1} << (32 - VerletList::shift_bits);
-  require(sys.n_particles >= 2 && sys.n_particles <= max_particles, "system.n_particles", std::to_string(sys.n_particles),
-          "must be in [2, " + std::to_string(max_particles) + "]");
-  require(sys.phi > 0.0 && sys.phi < 0.74, "system.phi", render(sys.phi), "must be in (0, 0.74) (FCC close packing is 0.7405)");
-  require(one_of(sys.init, init_names()), "system.init", "\"" + sys.init + "\"", "must be one of " + quoted_list(init_names()));
+  require(sys.n_particles >= 2 && sys.n_particles <= max_particles, "system.n_particles",
+          std::to_string(sys.n_particles), "must be in [2, " + std::to_string(max_particles) + "]");
+  require(sys.phi > 0.0 && sys.phi < 0.74, "system.phi", render(sys.phi),
+          "must be in (0, 0.74) (FCC close packing is 0.7405)");
+  require(one_of(sys.init, init_names()), "system.init", "\"" + sys.init + "\"",
+          "must be one of " + quoted_list(init_names()));
   if (sys.init == "fcc") {
-    require(is_fcc_count(static_cast<std::size_t>(sys.n_particles)), "system.n_particles", std::to_string(sys.n_particles),
+    require(is_fcc_count(static_cast<std::size_t>(sys.n_particles)), "system.n_particles",
+            std::to_string(sys.n_particles),
             "an FCC start needs N = 4 c^3 (32, 108, 256, 500, 864, 2048, 4000, 32000, ...)");
   }
   if (sys.init == "random") {
-    require(sys.phi <= max_random_packing_fraction, "system.phi", render(sys.phi), "a random start allows phi in (0, 0.60]");
+    require(sys.phi <= max_random_packing_fraction, "system.phi", render(sys.phi),
+            "a random start allows phi in (0, 0.60]");
   }
-  require(std::isfinite(con.stiffness) && con.stiffness > 0.0, "contact.stiffness", render(con.stiffness), "must be > 0");
-  require(con.restitution > 0.0 && con.restitution <= 1.0, "contact.restitution", render(con.restitution), "must be in (0, 1]");
+  require(std::isfinite(con.stiffness) && con.stiffness > 0.0, "contact.stiffness", render(con.stiffness),
+          "must be > 0");
+  require(con.restitution > 0.0 && con.restitution <= 1.0, "contact.restitution", render(con.restitution),
+          "must be in (0, 1]");
   require(std::isfinite(con.hamaker) && con.hamaker >= 0.0, "contact.hamaker", render(con.hamaker), "must be >= 0");
   require(std::isfinite(con.z0) && con.z0 > 0.0 && con.z0 < 0.01 * units::diameter, "contact.z0", render(con.z0),
           "must be in (0, 0.02) (0.01 d)");
   require(std::isfinite(con.cohesion_range) && con.cohesion_range > con.z0 && con.cohesion_range <= units::diameter,
           "contact.cohesion_range", render(con.cohesion_range), "must be in (contact.z0, 2] (at most d)");
-  require(one_of(drv.kind, driver_names()), "drive.kind", "\"" + drv.kind + "\"", "must be one of " + quoted_list(driver_names()));
-  require(std::isfinite(drv.temperature) && drv.temperature > 0.0, "drive.temperature", render(drv.temperature), "must be > 0");
+  require(one_of(drv.kind, driver_names()), "drive.kind", "\"" + drv.kind + "\"",
+          "must be one of " + quoted_list(driver_names()));
+  require(std::isfinite(drv.temperature) && drv.temperature > 0.0, "drive.temperature", render(drv.temperature),
+          "must be > 0");
   if (keys.has("drive.amplitude")) {
     require(drv.kind == "random_acceleration", "drive.amplitude", render(*drv.amplitude),
             "only applies to drive.kind = \"random_acceleration\"");
-    require(std::isfinite(*drv.amplitude) && *drv.amplitude > 0.0, "drive.amplitude", render(*drv.amplitude), "must be > 0");
+    require(std::isfinite(*drv.amplitude) && *drv.amplitude > 0.0, "drive.amplitude", render(*drv.amplitude),
+            "must be > 0");
   }
   if (keys.has("drive.tune_window")) {
     require(drv.kind == "random_acceleration" && !drv.amplitude, "drive.tune_window", std::to_string(drv.tune_window),
@@ -215,7 +225,8 @@ void validate(const RunConfig& c, const KeyReader& keys) {
   require(run.dt > 0.0 && run.dt <= tc / 20.0, "run.dt", render(run.dt),
           "must be in (0, t_c/20 = " + render(tc / 20.0) + "] for contact.stiffness = " + render(con.stiffness) +
               " and contact.restitution = " + render(con.restitution) + " (t_c = " + render(tc) + ")");
-  require(run.equilibration_steps >= 0, "run.equilibration_steps", std::to_string(run.equilibration_steps), "must be >= 0");
+  require(run.equilibration_steps >= 0, "run.equilibration_steps", std::to_string(run.equilibration_steps),
+          "must be >= 0");
   require(run.steps >= 1, "run.steps", std::to_string(run.steps), "must be >= 1");
   require(run.sample_every >= 1 && run.sample_every <= run.steps, "run.sample_every", std::to_string(run.sample_every),
           "must be in [1, run.steps = " + std::to_string(run.steps) + "]");
@@ -225,25 +236,27 @@ void validate(const RunConfig& c, const KeyReader& keys) {
   for (const double t : mea.histogram_times) {
     require(std::isfinite(t) && t >= 0.0, "measure.histogram_times", render(t), "times must be >= 0");
   }
-  require(mea.histogram_bins >= 2 && mea.histogram_bins <= 100000, "measure.histogram_bins", std::to_string(mea.histogram_bins),
-          "must be in [2, 100000]");
-  require(mea.rdf_bins >= 1 && mea.rdf_bins <= 100000, "measure.rdf_bins", std::to_string(mea.rdf_bins), "must be in [1, 100000]");
+  require(mea.histogram_bins >= 2 && mea.histogram_bins <= 100000, "measure.histogram_bins",
+          std::to_string(mea.histogram_bins), "must be in [2, 100000]");
+  require(mea.rdf_bins >= 1 && mea.rdf_bins <= 100000, "measure.rdf_bins", std::to_string(mea.rdf_bins),
+          "must be in [1, 100000]");
   require(mea.rdf_every >= 0, "measure.rdf_every", std::to_string(mea.rdf_every), "must be >= 0 (0: no g(r))");
   // The box must hold the neighbour search: L/2 >= interaction range + skin.
   const double length = box_length_for(static_cast<std::size_t>(sys.n_particles), sys.phi, units::diameter);
   const double range = units::diameter + (con.hamaker > 0.0 ? con.cohesion_range : 0.0) + run.skin;
   require(length >= 2.0 * range, "system.n_particles", std::to_string(sys.n_particles),
-          "too few particles: the box (L = " + render(length) + ") must be at least twice the interaction range + skin (" +
-              render(range) + ")");
-  require(std::isfinite(mea.rdf_max) && mea.rdf_max >= 0.0 && mea.rdf_max <= 0.5 * length, "measure.rdf_max", render(mea.rdf_max),
-          "must be in [0, L/2 = " + render(0.5 * length) + "] (0: min(3 d, L/2))");
+          "too few particles: the box (L = " + render(length) +
+              ") must be at least twice the interaction range + skin (" + render(range) + ")");
+  require(std::isfinite(mea.rdf_max) && mea.rdf_max >= 0.0 && mea.rdf_max <= 0.5 * length, "measure.rdf_max",
+          render(mea.rdf_max), "must be in [0, L/2 = " + render(0.5 * length) + "] (0: min(3 d, L/2))");
 }
 
 }  // namespace
 
 double collision_time(const ContactSettings& contact) {
   const double reduced_mass = 0.5 * units::mass;
-  return SpringDashpot::from_restitution(contact.stiffness, contact.restitution, reduced_mass).collision_time(reduced_mass);
+  return SpringDashpot::from_restitution(contact.stiffness, contact.restitution, reduced_mass)
+      .collision_time(reduced_mass);
 }
 
 RunConfig parse_run_config(toml::table table, const std::vector<std::string>& overrides) {
@@ -283,7 +296,8 @@ RunConfig parse_run_config(toml::table table, const std::vector<std::string>& ov
 RunConfig load_run_config(const std::filesystem::path& path, const std::vector<std::string>& overrides) {
   std::error_code ec;
   if (!std::filesystem::exists(path, ec)) throw Error("config file '" + path.string() + "' does not exist");
-  if (std::filesystem::is_directory(path, ec)) throw Error("config file '" + path.string() + "' is a directory, not a file");
+  if (std::filesystem::is_directory(path, ec))
+    throw Error("config file '" + path.string() + "' is a directory, not a file");
   try {
     return parse_run_config(toml::parse_file(path.string()), overrides);
   } catch (const toml::parse_error& e) {

@@ -2,13 +2,13 @@
 // every key is known, of the right type and in range, or an enskog::Error names it.
 #pragma once
 
+#include <toml++/toml.h>
+
 #include <cstdint>
 #include <filesystem>
 #include <optional>
 #include <string>
 #include <vector>
-
-#include <toml++/toml.h>
 
 #include "enskog/drive/registry.hpp"
 
@@ -21,12 +21,12 @@ struct SystemSettings {
 };
 
 struct ContactSettings {
-  double stiffness = 7.0e4;      // K
-  double restitution = 1.0;      // e
-  double hamaker = 0.0;          // A
-  double z0 = 8.0e-6;            // inner vdW cut-off of the surface distance
-  double cohesion_range = 0.2;   // outer vdW cut-off of the surface distance (0.1 d)
-  bool clamp_tensile = false;    // clamp the dashpot so the contact force is never attractive
+  double stiffness = 7.0e4;     // K
+  double restitution = 1.0;     // e
+  double hamaker = 0.0;         // A
+  double z0 = 8.0e-6;           // inner vdW cut-off of the surface distance
+  double cohesion_range = 0.2;  // outer vdW cut-off of the surface distance (0.1 d)
+  bool clamp_tensile = false;   // clamp the dashpot so the contact force is never attractive
 };
 
 struct RunSettings {
@@ -43,8 +43,8 @@ struct MeasureSettings {
   std::vector<double> histogram_times;  // simulated times for velocity histograms
   std::int64_t histogram_bins = 60;
   std::int64_t rdf_bins = 200;
-  double rdf_max = 0.0;                 // 0: min(3 d, L/2)
-  std::int64_t rdf_every = 10;          // in samples
+  double rdf_max = 0.0;         // 0: min(3 d, L/2)
+  std::int64_t rdf_every = 10;  // in samples
 };
 
 struct RunConfig {

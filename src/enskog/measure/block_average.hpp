@@ -10,7 +10,7 @@ namespace enskog {
 
 struct BlockEstimate {
   double mean = 0.0;
-  double stderr_ = 0.0;       // standard error of the mean
+  double stderr_ = 0.0;          // standard error of the mean
   std::size_t block_length = 1;  // samples per block at the chosen level
   std::size_t blocks = 0;
   std::size_t samples = 0;

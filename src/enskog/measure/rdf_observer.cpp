@@ -1,7 +1,8 @@
 #include "enskog/measure/rdf_observer.hpp"
 
-#include <cmath>
 #include <fmt/format.h>
+
+#include <cmath>
 #include <fstream>
 #include <numbers>
 
@@ -61,7 +62,10 @@ double RdfObserver::contact_value(double diameter) const {
   for (std::size_t k = 0; k < g_r.size(); ++k) {
     const double r = (static_cast<double>(k) + 0.5) * width;
     if (r < diameter || r > 1.1 * diameter) continue;
-    sx += r; sy += g_r[k]; sxx += r * r; sxy += r * g_r[k];
+    sx += r;
+    sy += g_r[k];
+    sxx += r * r;
+    sxy += r * g_r[k];
     ++m;
   }
   if (m < 2) return m == 1 ? sy : 0.0;
@@ -76,8 +80,12 @@ void RdfObserver::finish(const std::filesystem::path& dir, nlohmann::json& summa
   if (!out) throw Error("cannot write " + path.string());
   out << "r,g\n";
   const auto g_r = g();
-  for (std::size_t k = 0; k < g_r.size(); ++k) out << fmt::format("{:.6f},{:.6g}\n", (static_cast<double>(k) + 0.5) * bin_width(), g_r[k]);
-  summary["rdf"] = {{"file", "rdf.csv"}, {"samples", taken_}, {"r_max", r_max_}, {"bins", counts_.size()},
+  for (std::size_t k = 0; k < g_r.size(); ++k)
+    out << fmt::format("{:.6f},{:.6g}\n", (static_cast<double>(k) + 0.5) * bin_width(), g_r[k]);
+  summary["rdf"] = {{"file", "rdf.csv"},
+                    {"samples", taken_},
+                    {"r_max", r_max_},
+                    {"bins", counts_.size()},
                     {"contact_value", contact_value(diameter_)}};
 }
 

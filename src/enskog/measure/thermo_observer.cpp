@@ -1,7 +1,8 @@
 #include "enskog/measure/thermo_observer.hpp"
 
-#include <algorithm>
 #include <fmt/format.h>
+
+#include <algorithm>
 
 #include "enskog/core/error.hpp"
 #include "enskog/measure/block_average.hpp"
@@ -44,8 +45,11 @@ void ThermoObserver::finish(const std::filesystem::path& /*dir*/, nlohmann::json
     series.reserve(measured_.size());
     for (const auto& r : measured_) series.push_back(r.*field);
     const BlockEstimate e = block_average(series);
-    return nlohmann::json{{"mean", e.mean}, {"stderr", e.stderr_}, {"block_length_samples", e.block_length},
-                          {"blocks", e.blocks}, {"samples", e.samples}};
+    return nlohmann::json{{"mean", e.mean},
+                          {"stderr", e.stderr_},
+                          {"block_length_samples", e.block_length},
+                          {"blocks", e.blocks},
+                          {"samples", e.samples}};
   };
   summary["y"] = estimate(&ThermoRow::y);
   summary["y_contact"] = estimate(&ThermoRow::y_contact);

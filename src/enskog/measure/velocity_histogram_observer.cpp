@@ -1,8 +1,9 @@
 #include "enskog/measure/velocity_histogram_observer.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
-#include <fmt/format.h>
 #include <fstream>
 #include <numbers>
 

@@ -43,13 +43,19 @@ void CellList::for_each_pair(const System& system, double cutoff, const PairVisi
   // Wraps a neighbour cell coordinate and returns the image shift of its particles.
   const auto wrap = [nc](int c, int& shift) {
     shift = 0;
-    if (c < 0) { shift = 1; return c + nc; }
-    if (c >= nc) { shift = -1; return c - nc; }
+    if (c < 0) {
+      shift = 1;
+      return c + nc;
+    }
+    if (c >= nc) {
+      shift = -1;
+      return c - nc;
+    }
     return c;
   };
   // Half stencil: the cell itself (pairs i < j) and 13 of its 26 neighbours.
-  static constexpr int half_stencil[13][3] = {{1, 0, 0},  {-1, 1, 0}, {0, 1, 0},  {1, 1, 0},  {-1, -1, 1},
-                                              {0, -1, 1}, {1, -1, 1}, {-1, 0, 1}, {0, 0, 1},  {1, 0, 1},
+  static constexpr int half_stencil[13][3] = {{1, 0, 0},  {-1, 1, 0}, {0, 1, 0},  {1, 1, 0}, {-1, -1, 1},
+                                              {0, -1, 1}, {1, -1, 1}, {-1, 0, 1}, {0, 0, 1}, {1, 0, 1},
                                               {-1, 1, 1}, {0, 1, 1},  {1, 1, 1}};
   for (int cz = 0; cz < nc; ++cz) {
     for (int cy = 0; cy < nc; ++cy) {

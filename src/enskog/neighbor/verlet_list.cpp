@@ -39,8 +39,8 @@ void VerletList::build(System& system) {
   const std::size_t n = p.size();
   const double list_range = cutoff_ + skin_;
   if (2.0 * list_range > system.box.length()) {
-    throw Error("Verlet list: cutoff + skin = " + std::to_string(list_range) +
-                " exceeds half the box length " + std::to_string(0.5 * system.box.length()));
+    throw Error("Verlet list: cutoff + skin = " + std::to_string(list_range) + " exceeds half the box length " +
+                std::to_string(0.5 * system.box.length()));
   }
   for_each_chunk(n, threads_, [&](std::size_t begin, std::size_t end, int /*k*/) {
     for (std::size_t i = begin; i < end; ++i) {
@@ -101,7 +101,8 @@ void VerletList::build_rows_from_cells(const System& system, const CellList& cel
             const double iy = p.y[i] + sy * length;
             const double iz = p.z[i] + sz * length;
             const std::uint32_t code = shift_code(sx, sy, sz);
-            for (std::uint32_t j = std::max<std::uint32_t>(start[c], static_cast<std::uint32_t>(i) + 1); j < start[c + 1]; ++j) {
+            for (std::uint32_t j = std::max<std::uint32_t>(start[c], static_cast<std::uint32_t>(i) + 1);
+                 j < start[c + 1]; ++j) {
               const double dx = ix - p.x[j];
               const double dy = iy - p.y[j];
               const double dz = iz - p.z[j];

@@ -54,7 +54,7 @@ class VerletList {
   std::size_t builds_ = 0;
   std::vector<std::uint32_t> offsets_;
   std::vector<std::uint32_t> entries_;  // (j << shift_bits) | shift_code
-  std::vector<double> x0_, y0_, z0_;     // positions at the last build
+  std::vector<double> x0_, y0_, z0_;    // positions at the last build
 };
 
 }  // namespace enskog

@@ -56,8 +56,8 @@ PairSums pair_block(Particles& p, const VerletList& list, const NormalContactLaw
       if (r2 >= range2) continue;
       const double r = std::sqrt(r2);
       const double inv_r = 1.0 / r;
-      const PairForce f = law.evaluate(
-          r, [&] { return ((vx[i] - vx[j]) * dx + (vy[i] - vy[j]) * dy + (vz[i] - vz[j]) * dz) * inv_r; });
+      const PairForce f =
+          law.evaluate(r, [&] { return ((vx[i] - vx[j]) * dx + (vy[i] - vy[j]) * dy + (vz[i] - vz[j]) * dz) * inv_r; });
       const double overlap = law.diameter - r;
       if (overlap > 0.0) {
         ++sums.contacts;

@@ -25,9 +25,10 @@ struct ForceArrays {
 
 // v = s (v + hp F) + h F;  x += dt v.  Returns 1 if a particle is now farther than
 // sqrt(limit2) from its position at the last list build.
-[[gnu::noinline]] int kick_drift(std::size_t begin, std::size_t end, VelocityArrays v, ForceArrays f, double* __restrict x,
-               double* __restrict y, double* __restrict z, const double* __restrict x0, const double* __restrict y0,
-               const double* __restrict z0, double hp, double scale, double h, double dt, double limit2) {
+[[gnu::noinline]] int kick_drift(std::size_t begin, std::size_t end, VelocityArrays v, ForceArrays f,
+                                 double* __restrict x, double* __restrict y, double* __restrict z,
+                                 const double* __restrict x0, const double* __restrict y0, const double* __restrict z0,
+                                 double hp, double scale, double h, double dt, double limit2) {
   double* __restrict vx = v.vx;
   double* __restrict vy = v.vy;
   double* __restrict vz = v.vz;
@@ -57,8 +58,9 @@ struct ForceArrays {
 }
 
 // Sum of |v + h F|^2.
-[[gnu::noinline]] double kicked_speed2(std::size_t begin, std::size_t end, const double* __restrict vx, const double* __restrict vy,
-                     const double* __restrict vz, ForceArrays f, double h) {
+[[gnu::noinline]] double kicked_speed2(std::size_t begin, std::size_t end, const double* __restrict vx,
+                                       const double* __restrict vy, const double* __restrict vz, ForceArrays f,
+                                       double h) {
   double sum = 0.0;
   for (std::size_t i = begin; i < end; ++i) {
     const double a = vx[i] + h * f.fx[i];
@@ -70,7 +72,8 @@ struct ForceArrays {
 }
 
 // v = s (v + h F).
-[[gnu::noinline]] void kick_scale(std::size_t begin, std::size_t end, VelocityArrays v, ForceArrays f, double h, double scale) {
+[[gnu::noinline]] void kick_scale(std::size_t begin, std::size_t end, VelocityArrays v, ForceArrays f, double h,
+                                  double scale) {
   for (std::size_t i = begin; i < end; ++i) {
     v.vx[i] = (v.vx[i] + h * f.fx[i]) * scale;
     v.vy[i] = (v.vy[i] + h * f.fy[i]) * scale;

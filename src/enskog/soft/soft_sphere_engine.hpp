@@ -23,14 +23,13 @@ namespace enskog {
 
 struct SoftEngineSettings {
   double dt = 1e-4;
-  double skin = 0.1;       // Verlet skin, in length units
+  double skin = 0.1;  // Verlet skin, in length units
   int threads = 1;
   bool sort_by_cell = true;
 };
 
 class SoftSphereEngine {
  public:
-
   // Builds the neighbour list and evaluates the initial forces.
   SoftSphereEngine(System& system, const NormalContactLaw& law, const SoftEngineSettings& settings, Driver& driver);
 
@@ -48,13 +47,12 @@ class SoftSphereEngine {
 
  private:
   void one_step();
-  void half_kick_and_drift();          // also finishes a pending kick and scale
+  void half_kick_and_drift();  // also finishes a pending kick and scale
   void update_neighbors_if_needed();
   void compute_forces();
-  void measure_half_kicked_energy();    // kinetic energy of v + h F, without storing it
-  void drive();                         // a pure rescale stays pending; others act now
-  void synchronize();                   // writes a pending kick and scale into v
-
+  void measure_half_kicked_energy();  // kinetic energy of v + h F, without storing it
+  void drive();                       // a pure rescale stays pending; others act now
+  void synchronize();                 // writes a pending kick and scale into v
 
   System& system_;
   NormalContactLaw law_;
@@ -64,9 +62,9 @@ class SoftSphereEngine {
   PairForces forces_;
   PairSums pair_sums_;
   double kinetic_energy_ = 0.0;
-  bool needs_rebuild_ = false;  // set by the drift loop
-  bool kick_pending_ = false;    // v lacks the second half kick h F ...
-  double pending_scale_ = 1.0;   // ... and then the driver's factor
+  bool needs_rebuild_ = false;      // set by the drift loop
+  bool kick_pending_ = false;       // v lacks the second half kick h F ...
+  double pending_scale_ = 1.0;      // ... and then the driver's factor
   std::vector<double> chunk_sums_;  // one per thread, summed in chunk order
   std::vector<int> chunk_flags_;
   std::uint64_t steps_ = 0;
