@@ -184,7 +184,10 @@ nlohmann::json run_simulation(const RunConfig& config, const RunOptions& options
        ad12 / (config.contact.z0 * config.contact.z0) / (0.005 * config.contact.stiffness * system.diameter)},
   };
   summary["driver"] = driver->describe();
-  summary["neighbor_list"] = {{"skin", config.run.skin}, {"builds", engine.neighbors().builds()}};
+  summary["neighbor_list"] = {{"skin", config.run.skin},
+                              {"builds", engine.neighbors().builds()},
+                              {"pairs_per_particle", static_cast<double>(engine.neighbors().pair_count()) /
+                                                         static_cast<double>(system.size())}};
   for (auto& o : observers) o->finish(options.out_dir, summary);
   summary["performance"] = {
       {"wall_seconds", wall},

@@ -17,13 +17,21 @@ void add(PairSums& total, const PairSums& part) {
   total.potential += part.potential;
   total.max_overlap = std::max(total.max_overlap, part.max_overlap);
   total.contacts += part.contacts;
+  total.kicked_speed2 += part.kicked_speed2;
+}
+
+double kicked_speed2_of(const Particles& p, std::size_t i, double kick) {
+  const double a = p.vx[i] + kick * p.fx[i];
+  const double b = p.vy[i] + kick * p.fy[i];
+  const double c = p.vz[i] + kick * p.fz[i];
+  return a * a + b * b + c * c;
 }
 
 // Rows [begin, end) of the list. A plain function with its parameters by value: in a
 // closure over references, every force store could alias a captured double and the
 // compiler would reload them all in the inner loop.
 PairSums pair_block(Particles& p, const VerletList& list, const NormalContactLaw law, const std::array<Vec3, 27> shifts,
-                    const double range2, const std::size_t begin, const std::size_t end,
+                    const double range2, const double kick, const std::size_t begin, const std::size_t end,
                     std::vector<DeferredForce>& deferred) {
   double* __restrict fx = p.fx.data();
   double* __restrict fy = p.fy.data();
@@ -81,6 +89,10 @@ PairSums pair_block(Particles& p, const VerletList& list, const NormalContactLaw
     fx[i] += fxi;
     fy[i] += fyi;
     fz[i] += fzi;
+    const double ax = vx[i] + kick * fx[i];
+    const double ay = vy[i] + kick * fy[i];
+    const double az = vz[i] + kick * fz[i];
+    sums.kicked_speed2 += ax * ax + ay * ay + az * az;
   }
   return sums;
 }
@@ -95,7 +107,7 @@ PairForces::PairForces(int threads) : threads_(std::max(threads, 1)) {
   partial_.resize(static_cast<std::size_t>(threads_));
 }
 
-PairSums PairForces::compute(System& system, const VerletList& list, const NormalContactLaw& law) {
+PairSums PairForces::compute(System& system, const VerletList& list, const NormalContactLaw& law, double kick) {
   auto& p = system.particles;
   const auto shifts = shift_table(system.box.length());
   const double range2 = law.range() * law.range();
@@ -103,18 +115,22 @@ PairSums PairForces::compute(System& system, const VerletList& list, const Norma
 
   for_each_chunk(n, threads_, [&](std::size_t begin, std::size_t end, int k) {
     const auto kk = static_cast<std::size_t>(k);
-    partial_[kk] = pair_block(p, list, law, shifts, range2, begin, end, deferred_[kk]);
+    partial_[kk] = pair_block(p, list, law, shifts, range2, kick, begin, end, deferred_[kk]);
   });
 
   if (threads_ > 1) {
-    // Each owner adds the forces deferred to its block, in thread order.
-    for_each_chunk(n, threads_, [&](std::size_t begin, std::size_t end, int /*k*/) {
+    // Each owner adds the forces deferred to its block, in thread order, and corrects
+    // the kinetic-energy sum for the changed forces.
+    for_each_chunk(n, threads_, [&](std::size_t begin, std::size_t end, int k) {
+      double& speed2 = partial_[static_cast<std::size_t>(k)].kicked_speed2;
       for (const auto& buffer : deferred_) {
         for (const DeferredForce& d : buffer) {
           if (d.j < begin || d.j >= end) continue;
+          speed2 -= kicked_speed2_of(p, d.j, kick);
           p.fx[d.j] -= d.fx;
           p.fy[d.j] -= d.fy;
           p.fz[d.j] -= d.fz;
+          speed2 += kicked_speed2_of(p, d.j, kick);
         }
       }
     });

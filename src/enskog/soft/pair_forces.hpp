@@ -25,6 +25,8 @@ struct PairSums {
   double potential = 0.0;        // spring + vdW potential energy
   double max_overlap = 0.0;
   std::size_t contacts = 0;
+  // Sum over particles of |v + kick F|^2 with the new forces (see compute()).
+  double kicked_speed2 = 0.0;
 };
 
 // A force on j found by the owner of i, for j's owner to add.
@@ -37,8 +39,11 @@ class PairForces {
  public:
   explicit PairForces(int threads = 1);
 
-  // Overwrites the forces in system.particles and returns the pair sums.
-  PairSums compute(System& system, const VerletList& list, const NormalContactLaw& law);
+  // Overwrites the forces in system.particles and returns the pair sums. A particle's
+  // force is final once its own row is done (the half list holds each pair under the
+  // lower index), so the same pass also sums |v + kick F|^2, the kinetic energy the
+  // integrator needs after its half kick (kick = dt / 2m), while v and F are in cache.
+  PairSums compute(System& system, const VerletList& list, const NormalContactLaw& law, double kick = 0.0);
   [[nodiscard]] int threads() const { return threads_; }
 
  private:

@@ -57,20 +57,6 @@ struct ForceArrays {
   return flag != 0 ? 1 : 0;
 }
 
-// Sum of |v + h F|^2.
-[[gnu::noinline]] double kicked_speed2(std::size_t begin, std::size_t end, const double* __restrict vx,
-                                       const double* __restrict vy, const double* __restrict vz, ForceArrays f,
-                                       double h) {
-  double sum = 0.0;
-  for (std::size_t i = begin; i < end; ++i) {
-    const double a = vx[i] + h * f.fx[i];
-    const double b = vy[i] + h * f.fy[i];
-    const double c = vz[i] + h * f.fz[i];
-    sum += a * a + b * b + c * c;
-  }
-  return sum;
-}
-
 // v = s (v + h F).
 [[gnu::noinline]] void kick_scale(std::size_t begin, std::size_t end, VelocityArrays v, ForceArrays f, double h,
                                   double scale) {
@@ -145,19 +131,13 @@ void SoftSphereEngine::update_neighbors_if_needed() {
   if (needs_rebuild_) neighbors_.build(system_);
 }
 
-void SoftSphereEngine::compute_forces() { pair_sums_ = forces_.compute(system_, neighbors_, law_); }
+void SoftSphereEngine::compute_forces() {
+  pair_sums_ = forces_.compute(system_, neighbors_, law_, 0.5 * settings_.dt / system_.mass);
+}
 
 void SoftSphereEngine::measure_half_kicked_energy() {
-  const auto& p = system_.particles;
-  const double h = 0.5 * settings_.dt / system_.mass;
-  auto& v2 = chunk_sums_;
-  const ForceArrays f{p.fx.data(), p.fy.data(), p.fz.data()};
-  for_each_chunk(p.size(), settings_.threads, [&](std::size_t begin, std::size_t end, int k) {
-    v2[static_cast<std::size_t>(k)] = kicked_speed2(begin, end, p.vx.data(), p.vy.data(), p.vz.data(), f, h);
-  });
-  double total = 0.0;
-  for (const double s : v2) total += s;  // chunk order: independent of scheduling
-  kinetic_energy_ = 0.5 * system_.mass * total;
+  // Summed by the pair loop while each particle's new force was at hand.
+  kinetic_energy_ = 0.5 * system_.mass * pair_sums_.kicked_speed2;
   kick_pending_ = true;
 }
 

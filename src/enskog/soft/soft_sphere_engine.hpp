@@ -1,6 +1,6 @@
 // The time-driven soft-sphere engine: velocity Verlet over the one pair loop, with a
-// Verlet neighbour list and a driver. step() reads as the list of what happens in one
-// time step; ARCHITECTURE.md describes the data flow.
+// Verlet neighbour list and a driver. one_step() reads as the list of what happens in
+// one time step; ARCHITECTURE.md describes the data flow.
 //
 // To save passes over memory, the second half kick and a driver that only rescales are
 // not written back at once: they stay pending and are folded into the next step's
@@ -38,12 +38,8 @@ class SoftSphereEngine {
   void advance(std::uint64_t k);
 
   [[nodiscard]] const PairSums& pair_sums() const { return pair_sums_; }
-  // Kinetic energy after the second half kick of the last step, before the driver.
-  [[nodiscard]] double kinetic_energy_before_drive() const { return kinetic_energy_; }
   [[nodiscard]] std::uint64_t steps() const { return steps_; }
   [[nodiscard]] const VerletList& neighbors() const { return neighbors_; }
-  [[nodiscard]] const NormalContactLaw& law() const { return law_; }
-  [[nodiscard]] double dt() const { return settings_.dt; }
 
  private:
   void one_step();
