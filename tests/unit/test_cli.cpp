@@ -7,13 +7,15 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
+#include <unistd.h>
 
 namespace {
 
 namespace fs = std::filesystem;
 
 int run(const std::string& args, std::string* output = nullptr) {
-  const fs::path log = fs::temp_directory_path() / "enskog_cli_test.log";
+  // One log per process: ctest runs the tests of this file in parallel.
+  const fs::path log = fs::temp_directory_path() / ("enskog_cli_test_" + std::to_string(::getpid()) + ".log");
   const int status = std::system((std::string(ENSKOG_BINARY) + " " + args + " > " + log.string() + " 2>&1").c_str());
   if (output != nullptr) {
     std::ifstream in(log);
