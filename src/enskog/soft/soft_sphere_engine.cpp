@@ -77,7 +77,6 @@ SoftSphereEngine::SoftSphereEngine(System& system, const NormalContactLaw& law, 
       driver_(driver),
       neighbors_(law.range(), settings.skin, settings.sort_by_cell, settings.threads),
       forces_(settings.threads),
-      chunk_sums_(static_cast<std::size_t>(std::max(settings.threads, 1)), 0.0),
       chunk_flags_(static_cast<std::size_t>(std::max(settings.threads, 1)), 0) {
   neighbors_.build(system_);
   compute_forces();

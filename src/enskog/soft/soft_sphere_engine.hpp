@@ -61,8 +61,7 @@ class SoftSphereEngine {
   bool needs_rebuild_ = false;      // set by the drift loop
   bool kick_pending_ = false;       // v lacks the second half kick h F ...
   double pending_scale_ = 1.0;      // ... and then the driver's factor
-  std::vector<double> chunk_sums_;  // one per thread, summed in chunk order
-  std::vector<int> chunk_flags_;
+  std::vector<int> chunk_flags_;  // one per thread: did any of its particles move far
   std::uint64_t steps_ = 0;
 };
 
