@@ -1,13 +1,13 @@
 // The enskog executable end to end: a short run writes the documented outputs; a bad
 // config exits non-zero, names the key and writes nothing.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
-#include <unistd.h>
 
 namespace {
 

@@ -58,9 +58,9 @@ class SoftSphereEngine {
   PairForces forces_;
   PairSums pair_sums_;
   double kinetic_energy_ = 0.0;
-  bool needs_rebuild_ = false;      // set by the drift loop
-  bool kick_pending_ = false;       // v lacks the second half kick h F ...
-  double pending_scale_ = 1.0;      // ... and then the driver's factor
+  bool needs_rebuild_ = false;    // set by the drift loop
+  bool kick_pending_ = false;     // v lacks the second half kick h F ...
+  double pending_scale_ = 1.0;    // ... and then the driver's factor
   std::vector<int> chunk_flags_;  // one per thread: did any of its particles move far
   std::uint64_t steps_ = 0;
 };
