@@ -27,6 +27,14 @@ double System::packing_fraction() const {
   return static_cast<double>(size()) * std::numbers::pi / 6.0 * diameter * diameter * diameter / box.volume();
 }
 
+void wrap_positions(Particles& p, const Box& box, std::size_t begin, std::size_t end) {
+  for (std::size_t i = begin; i < end; ++i) {
+    p.x[i] = box.wrap(p.x[i]);
+    p.y[i] = box.wrap(p.y[i]);
+    p.z[i] = box.wrap(p.z[i]);
+  }
+}
+
 double box_length_for(std::size_t n, double phi, double diameter) {
   const double v_particle = std::numbers::pi / 6.0 * diameter * diameter * diameter;
   return std::cbrt(static_cast<double>(n) * v_particle / phi);

@@ -26,6 +26,9 @@ struct System {
 double kinetic_energy(const System& s);
 double temperature(const System& s);
 Vec3 total_momentum(const System& s);
+// Folds the positions of particles [begin, end) into the box.
+void wrap_positions(Particles& particles, const Box& box, std::size_t begin, std::size_t end);
+inline void wrap_positions(System& s) { wrap_positions(s.particles, s.box, 0, s.size()); }
 // Box length for N spheres of the system's diameter at packing fraction phi.
 double box_length_for(std::size_t n, double phi, double diameter);
 

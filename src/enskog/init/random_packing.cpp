@@ -90,11 +90,7 @@ void compress_random_packing(System& system, Rng& rng) {
     }
     d = std::min(final_diameter, d * 1.02);
   }
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    p.x[i] = system.box.wrap(p.x[i]);
-    p.y[i] = system.box.wrap(p.y[i]);
-    p.z[i] = system.box.wrap(p.z[i]);
-  }
+  wrap_positions(system);
 }
 
 }  // namespace enskog

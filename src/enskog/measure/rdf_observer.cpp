@@ -19,11 +19,7 @@ void RdfObserver::observe(const Sample& sample) {
   if (!sample.measuring || (seen_++ % static_cast<std::uint64_t>(every_)) != 0) return;
   // Pair searches need wrapped positions; the store itself is left untouched.
   System wrapped = *sample.system;
-  for (std::size_t i = 0; i < wrapped.size(); ++i) {
-    wrapped.particles.x[i] = wrapped.box.wrap(wrapped.particles.x[i]);
-    wrapped.particles.y[i] = wrapped.box.wrap(wrapped.particles.y[i]);
-    wrapped.particles.z[i] = wrapped.box.wrap(wrapped.particles.z[i]);
-  }
+  wrap_positions(wrapped);
   const double width = bin_width();
   const auto& p = wrapped.particles;
   const auto shifts = shift_table(wrapped.box.length());

@@ -17,7 +17,8 @@ VelocityHistogramObserver::VelocityHistogramObserver(std::vector<double> times, 
 }
 
 void VelocityHistogramObserver::observe(const Sample& sample) {
-  // Half a step of slack so that t = 0 and exact multiples of dt are hit.
+  // 1e-9 of slack so that requested times that are exact multiples of dt are hit
+  // despite round-off in the accumulated time.
   if (next_ >= times_.size() || sample.time + 1e-9 < times_[next_]) return;
   const auto& p = sample.system->particles;
   const double sigma = std::sqrt(sample.temperature / sample.system->mass);

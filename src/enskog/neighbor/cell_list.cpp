@@ -40,19 +40,6 @@ void CellList::for_each_pair(const System& system, double cutoff, const PairVisi
   const double cutoff2 = cutoff * cutoff;
   const int nc = cells_per_side_;
   const auto index = [nc](int cx, int cy, int cz) { return static_cast<std::size_t>(cx + nc * (cy + nc * cz)); };
-  // Wraps a neighbour cell coordinate and returns the image shift of its particles.
-  const auto wrap = [nc](int c, int& shift) {
-    shift = 0;
-    if (c < 0) {
-      shift = 1;
-      return c + nc;
-    }
-    if (c >= nc) {
-      shift = -1;
-      return c - nc;
-    }
-    return c;
-  };
   // Half stencil: the cell itself (pairs i < j) and 13 of its 26 neighbours.
   static constexpr int half_stencil[13][3] = {{1, 0, 0},  {-1, 1, 0}, {0, 1, 0},  {1, 1, 0}, {-1, -1, 1},
                                               {0, -1, 1}, {1, -1, 1}, {-1, 0, 1}, {0, 0, 1}, {1, 0, 1},
@@ -77,9 +64,9 @@ void CellList::for_each_pair(const System& system, double cutoff, const PairVisi
           int sx = 0;
           int sy = 0;
           int sz = 0;
-          const int nx = wrap(cx + o[0], sx);
-          const int ny = wrap(cy + o[1], sy);
-          const int nz = wrap(cz + o[2], sz);
+          const int nx = wrap_cell(cx + o[0], nc, sx);
+          const int ny = wrap_cell(cy + o[1], nc, sy);
+          const int nz = wrap_cell(cz + o[2], nc, sz);
           const std::size_t other = index(nx, ny, nz);
           const double ox = -sx * length;  // r_j image = r_j - s L, so r_ij = r_i - r_j + s L
           const double oy = -sy * length;

@@ -21,6 +21,12 @@ class CellList {
     return static_cast<int>(box_length / min_cell_size) >= 3;
   }
   [[nodiscard]] int cells_per_side() const { return cells_per_side_; }
+  // A neighbour's cell coordinate c in [-1, nc] folded into [0, nc), with the image
+  // shift of its particles: r_ij = r_i - r_j + shift L.
+  static int wrap_cell(int c, int nc, int& shift) {
+    shift = c < 0 ? 1 : (c >= nc ? -1 : 0);
+    return c + shift * nc;
+  }
   // The cell coordinate (0 .. cells_per_side - 1) of a wrapped coordinate.
   [[nodiscard]] int cell_coordinate(double x) const {
     return std::min(static_cast<int>(x * inv_cell_), cells_per_side_ - 1);

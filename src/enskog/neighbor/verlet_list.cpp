@@ -42,13 +42,8 @@ void VerletList::build(System& system) {
     throw Error("Verlet list: cutoff + skin = " + std::to_string(list_range) + " exceeds half the box length " +
                 std::to_string(0.5 * system.box.length()));
   }
-  for_each_chunk(n, threads_, [&](std::size_t begin, std::size_t end, int /*k*/) {
-    for (std::size_t i = begin; i < end; ++i) {
-      p.x[i] = system.box.wrap(p.x[i]);
-      p.y[i] = system.box.wrap(p.y[i]);
-      p.z[i] = system.box.wrap(p.z[i]);
-    }
-  });
+  for_each_chunk(n, threads_,
+                 [&](std::size_t begin, std::size_t end, int /*k*/) { wrap_positions(p, system.box, begin, end); });
   if (sort_by_cell_ && CellList::usable(system.box.length(), list_range)) {
     const CellList cells(system, list_range);
     reorder(p, cells.order(), threads_);
@@ -85,17 +80,12 @@ void VerletList::build_rows_from_cells(const System& system, const CellList& cel
       for (int oz = -1; oz <= 1; ++oz) {
         for (int oy = -1; oy <= 1; ++oy) {
           for (int ox = -1; ox <= 1; ++ox) {
-            // Neighbour cell, wrapped, and the image shift of its particles.
-            const auto wrap = [nc](int c, int& shift) {
-              shift = c < 0 ? 1 : (c >= nc ? -1 : 0);
-              return c + shift * nc;
-            };
             int sx = 0;
             int sy = 0;
             int sz = 0;
-            const int nx = wrap(cx + ox, sx);
-            const int ny = wrap(cy + oy, sy);
-            const int nz = wrap(cz + oz, sz);
+            const int nx = CellList::wrap_cell(cx + ox, nc, sx);
+            const int ny = CellList::wrap_cell(cy + oy, nc, sy);
+            const int nz = CellList::wrap_cell(cz + oz, nc, sz);
             const std::size_t c = static_cast<std::size_t>(nx + nc * (ny + nc * nz));
             const double ix = p.x[i] + sx * length;  // r_ij = r_i - r_j + s L
             const double iy = p.y[i] + sy * length;
