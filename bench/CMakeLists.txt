@@ -3,3 +3,5 @@
 find_package(benchmark REQUIRED)
 add_executable(enskog_bench bench_step.cpp)
 target_link_libraries(enskog_bench PRIVATE enskog_lib benchmark::benchmark)
+add_executable(enskog_edmd_bench bench_edmd.cpp)
+target_link_libraries(enskog_edmd_bench PRIVATE enskog_lib)

@@ -2,4 +2,5 @@ file(GLOB_RECURSE ENSKOG_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/e
 add_library(enskog_lib STATIC ${ENSKOG_SOURCES})
 target_include_directories(enskog_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/generated)
 target_link_libraries(enskog_lib PUBLIC OpenMP::OpenMP_CXX fmt::fmt nlohmann_json::nlohmann_json PkgConfig::TOMLPP)
-target_compile_options(enskog_lib PRIVATE -Wall -Wextra -Wpedantic)
+# errno from sqrt is never read; without it every sqrt carries a branch to libm.
+target_compile_options(enskog_lib PRIVATE -Wall -Wextra -Wpedantic -fno-math-errno)

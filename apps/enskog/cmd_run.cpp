@@ -24,7 +24,7 @@ struct RunArgs {
 
 Action add_run_command(CLI::App& app) {
   auto args = std::make_shared<RunArgs>();
-  auto* cmd = app.add_subcommand("run", "Run one soft-sphere simulation from a TOML config");
+  auto* cmd = app.add_subcommand("run", "Run one simulation (soft or hard spheres) from a TOML config");
   cmd->add_option("config", args->config, "Config file (TOML), see examples/")->required();
   cmd->add_option("--set", args->overrides, "Override a key: --set system.phi=0.3 (repeatable)");
   cmd->add_option("--out", args->out, "Output directory (default: out/<config name>)");
@@ -40,16 +40,31 @@ Action add_run_command(CLI::App& app) {
     options.progress = !args->quiet && ::isatty(STDERR_FILENO) != 0;
     const auto summary = run_simulation(config, options);
     const auto& y = summary["y"];
-    const auto& yc = summary["y_cohesive"];
     const auto& t = summary["T"];
-    fmt::print("N = {}, phi = {}, e = {}, K = {}, A = {}, drive = {}\n", config.system.n_particles, config.system.phi,
-               config.contact.restitution, config.contact.stiffness, config.contact.hamaker, config.drive.kind);
+    if (config.hard()) {
+      fmt::print("hard spheres: N = {}, phi = {}, e = {}, drive = {}\n", config.system.n_particles, config.system.phi,
+                 config.contact.restitution, config.drive.kind);
+    } else {
+      fmt::print("N = {}, phi = {}, e = {}, K = {}, A = {}, drive = {}\n", config.system.n_particles,
+                 config.system.phi, config.contact.restitution, config.contact.stiffness, config.contact.hamaker,
+                 config.drive.kind);
+    }
     fmt::print("y  = {:.5f} +- {:.5f}   (block {} samples)\n", y["mean"].get<double>(), y["stderr"].get<double>(),
                y["block_length_samples"].get<std::size_t>());
-    fmt::print("y3 = {:.3e} +- {:.1e}   (cohesive part)\n", yc["mean"].get<double>(), yc["stderr"].get<double>());
+    if (!config.hard()) {
+      const auto& yc = summary["y_cohesive"];
+      fmt::print("y3 = {:.3e} +- {:.1e}   (cohesive part)\n", yc["mean"].get<double>(), yc["stderr"].get<double>());
+    }
     fmt::print("T  = {:.5f} +- {:.5f}\n", t["mean"].get<double>(), t["stderr"].get<double>());
-    fmt::print("{:.3g} particle-steps/s; output in {}\n",
-               summary["performance"]["particle_steps_per_second"].get<double>(), options.out_dir.string());
+    if (config.hard()) {
+      fmt::print("mean free time {:.5g} (Enskog-CS {:.5g}); {:.3g} collisions/s; output in {}\n",
+                 summary["collision_statistics"]["mean_free_time"].get<double>(),
+                 summary["collision_statistics"]["mean_free_time_enskog_cs"].get<double>(),
+                 summary["performance"]["collisions_per_second"].get<double>(), options.out_dir.string());
+    } else {
+      fmt::print("{:.3g} particle-steps/s; output in {}\n",
+                 summary["performance"]["particle_steps_per_second"].get<double>(), options.out_dir.string());
+    }
     return 0;
   };
 }

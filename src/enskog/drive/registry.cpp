@@ -26,8 +26,9 @@ const std::map<std::string, Factory>& registry() {
          r.temperature = s.temperature;
          r.amplitude = s.amplitude;
          r.initial_amplitude = c.initial_amplitude;
-         // Auto: about 40 updates over the equilibration, at least 500 steps each.
-         r.tune_window = s.tune_window > 0 ? s.tune_window : std::max<std::uint64_t>(500, c.equilibration_steps / 40);
+         // Auto: about 40 updates over the equilibration, at least min_tune_window actions each.
+         r.tune_window =
+             s.tune_window > 0 ? s.tune_window : std::max<std::uint64_t>(c.min_tune_window, c.equilibration_steps / 40);
          r.seed = c.seed;
          return std::make_unique<RandomAccelerationDriver>(r);
        }},

@@ -171,6 +171,81 @@ std::string quoted_list(const std::vector<std::string>& names) {
   return s;
 }
 
+// Keys that belong to one model only; giving one for the other model is an error.
+const std::vector<std::string>& soft_only_keys() {
+  static const std::vector<std::string> keys = {
+      "contact.stiffness", "contact.hamaker",   "contact.z0",         "contact.cohesion_range",
+      "contact.clamp_tensile", "run.dt",        "run.equilibration_steps", "run.steps",
+      "run.sample_every",  "run.threads"};
+  return keys;
+}
+const std::vector<std::string>& hard_only_keys() {
+  static const std::vector<std::string> keys = {"contact.elastic_below", "drive.interval"};
+  return keys;
+}
+
+// Checks the model, refuses the other model's keys, fills in the model's defaults and
+// converts times to steps for the soft model.
+void resolve_model_keys(RunConfig& c, const KeyReader& keys) {
+  require(one_of(c.system.model, model_names()), "system.model", "\"" + c.system.model + "\"",
+          "must be one of " + quoted_list(model_names()));
+  const bool hard = c.hard();
+  for (const auto& key : hard ? soft_only_keys() : hard_only_keys()) {
+    if (keys.has(key)) {
+      throw Error("key '" + key + "' does not apply to system.model = \"" + c.system.model + "\" (it is for the " +
+                  (hard ? "soft" : "hard") + " model)");
+    }
+  }
+  if (!keys.has("run.skin")) c.run.skin = hard ? hard_default_skin : soft_default_skin;
+  if (hard) return;
+  // Soft model: times are an alternative to step counts, not an addition.
+  const auto to_steps = [&](const char* time_key, const char* steps_key, double value, std::int64_t& steps) {
+    if (!keys.has(time_key)) return;
+    require(!keys.has(steps_key), time_key, render(value),
+            std::string("cannot be given together with ") + steps_key + " (one sets the other)");
+    require(std::isfinite(value) && value >= 0.0 && value / c.run.dt < 9.0e15, time_key, render(value),
+            "must be >= 0");
+    steps = std::llround(value / c.run.dt);
+  };
+  to_steps("run.equilibration_time", "run.equilibration_steps", c.run.equilibration_time, c.run.equilibration_steps);
+  to_steps("run.time", "run.steps", c.run.time, c.run.steps);
+  to_steps("run.sample_interval", "run.sample_every", c.run.sample_interval, c.run.sample_every);
+  c.run.equilibration_time = static_cast<double>(c.run.equilibration_steps) * c.run.dt;
+  c.run.time = static_cast<double>(c.run.steps) * c.run.dt;
+  c.run.sample_interval = static_cast<double>(c.run.sample_every) * c.run.dt;
+}
+
+void validate_hard_run(const RunConfig& c) {
+  const auto& run = c.run;
+  require(std::isfinite(run.equilibration_time) && run.equilibration_time >= 0.0, "run.equilibration_time",
+          render(run.equilibration_time), "must be >= 0");
+  require(std::isfinite(run.time) && run.time > 0.0, "run.time", render(run.time), "must be > 0");
+  require(std::isfinite(run.sample_interval) && run.sample_interval > 0.0 && run.sample_interval <= run.time,
+          "run.sample_interval", render(run.sample_interval), "must be in (0, run.time = " + render(run.time) + "]");
+  require(run.time / run.sample_interval < 1.0e9, "run.sample_interval", render(run.sample_interval),
+          "gives more than 1e9 samples; make it larger");
+  require(std::isfinite(c.drive.interval) && c.drive.interval > 0.0 &&
+              (run.equilibration_time + run.time) / c.drive.interval < 1.0e10,
+          "drive.interval", render(c.drive.interval), "must be > 0 (and give fewer than 1e10 actions)");
+  require(std::isfinite(c.contact.elastic_below) && c.contact.elastic_below >= 0.0, "contact.elastic_below",
+          render(c.contact.elastic_below), "must be >= 0 (0: every collision inelastic)");
+}
+
+void validate_soft_run(const RunConfig& c) {
+  const auto& con = c.contact;
+  const auto& run = c.run;
+  const double tc = collision_time(con);
+  require(run.dt > 0.0 && run.dt <= tc / 20.0, "run.dt", render(run.dt),
+          "must be in (0, t_c/20 = " + render(tc / 20.0) + "] for contact.stiffness = " + render(con.stiffness) +
+              " and contact.restitution = " + render(con.restitution) + " (t_c = " + render(tc) + ")");
+  require(run.equilibration_steps >= 0, "run.equilibration_steps", std::to_string(run.equilibration_steps),
+          "must be >= 0");
+  require(run.steps >= 1, "run.steps", std::to_string(run.steps), "must be >= 1");
+  require(run.sample_every >= 1 && run.sample_every <= run.steps, "run.sample_every", std::to_string(run.sample_every),
+          "must be in [1, run.steps = " + std::to_string(run.steps) + "]");
+  require(run.threads >= 1 && run.threads <= 1024, "run.threads", std::to_string(run.threads), "must be in [1, 1024]");
+}
+
 void validate(const RunConfig& c, const KeyReader& keys) {
   const auto& sys = c.system;
   const auto& con = c.contact;
@@ -221,18 +296,14 @@ void validate(const RunConfig& c, const KeyReader& keys) {
             "needs contact.restitution < 1 to tune its amplitude (elastic spheres never dissipate the kicks); "
             "use \"rescale\" or give drive.amplitude");
   }
-  const double tc = collision_time(con);
-  require(run.dt > 0.0 && run.dt <= tc / 20.0, "run.dt", render(run.dt),
-          "must be in (0, t_c/20 = " + render(tc / 20.0) + "] for contact.stiffness = " + render(con.stiffness) +
-              " and contact.restitution = " + render(con.restitution) + " (t_c = " + render(tc) + ")");
-  require(run.equilibration_steps >= 0, "run.equilibration_steps", std::to_string(run.equilibration_steps),
-          "must be >= 0");
-  require(run.steps >= 1, "run.steps", std::to_string(run.steps), "must be >= 1");
-  require(run.sample_every >= 1 && run.sample_every <= run.steps, "run.sample_every", std::to_string(run.sample_every),
-          "must be in [1, run.steps = " + std::to_string(run.steps) + "]");
+  if (c.hard()) {
+    validate_hard_run(c);
+  } else {
+    validate_soft_run(c);
+  }
   require(run.seed >= 0, "run.seed", std::to_string(run.seed), "must be >= 0");
-  require(run.skin > 0.0 && run.skin <= units::diameter, "run.skin", render(run.skin), "must be in (0, 2] (at most d)");
-  require(run.threads >= 1 && run.threads <= 1024, "run.threads", std::to_string(run.threads), "must be in [1, 1024]");
+  require(run.skin > 0.0 && run.skin <= units::diameter * (c.hard() ? 2.0 : 1.0), "run.skin", render(run.skin),
+          c.hard() ? "must be in (0, 4] (at most 2 d)" : "must be in (0, 2] (at most d)");
   for (const double t : mea.histogram_times) {
     require(std::isfinite(t) && t >= 0.0, "measure.histogram_times", render(t), "times must be >= 0");
   }
@@ -243,7 +314,7 @@ void validate(const RunConfig& c, const KeyReader& keys) {
   require(mea.rdf_every >= 0, "measure.rdf_every", std::to_string(mea.rdf_every), "must be >= 0 (0: no g(r))");
   // The box must hold the neighbour search: L/2 >= interaction range + skin.
   const double length = box_length_for(static_cast<std::size_t>(sys.n_particles), sys.phi, units::diameter);
-  const double range = units::diameter + (con.hamaker > 0.0 ? con.cohesion_range : 0.0) + run.skin;
+  const double range = units::diameter + (!c.hard() && con.hamaker > 0.0 ? con.cohesion_range : 0.0) + run.skin;
   require(length >= 2.0 * range, "system.n_particles", std::to_string(sys.n_particles),
           "too few particles: the box (L = " + render(length) +
               ") must be at least twice the interaction range + skin (" + render(range) + ")");
@@ -263,6 +334,7 @@ RunConfig parse_run_config(toml::table table, const std::vector<std::string>& ov
   for (const auto& o : overrides) apply_override(table, o);
   RunConfig c;
   KeyReader keys(table);
+  keys.read("system.model", c.system.model);
   keys.read("system.n_particles", c.system.n_particles);
   keys.read("system.phi", c.system.phi);
   keys.read("system.init", c.system.init);
@@ -272,14 +344,19 @@ RunConfig parse_run_config(toml::table table, const std::vector<std::string>& ov
   keys.read("contact.z0", c.contact.z0);
   keys.read("contact.cohesion_range", c.contact.cohesion_range);
   keys.read("contact.clamp_tensile", c.contact.clamp_tensile);
+  keys.read("contact.elastic_below", c.contact.elastic_below);
   keys.read("drive.kind", c.drive.kind);
   keys.read("drive.temperature", c.drive.temperature);
   keys.read("drive.amplitude", c.drive.amplitude);
   keys.read("drive.tune_window", c.drive.tune_window);
+  keys.read("drive.interval", c.drive.interval);
   keys.read("run.dt", c.run.dt);
   keys.read("run.equilibration_steps", c.run.equilibration_steps);
   keys.read("run.steps", c.run.steps);
   keys.read("run.sample_every", c.run.sample_every);
+  keys.read("run.equilibration_time", c.run.equilibration_time);
+  keys.read("run.time", c.run.time);
+  keys.read("run.sample_interval", c.run.sample_interval);
   keys.read("run.seed", c.run.seed);
   keys.read("run.skin", c.run.skin);
   keys.read("run.threads", c.run.threads);
@@ -289,6 +366,7 @@ RunConfig parse_run_config(toml::table table, const std::vector<std::string>& ov
   keys.read("measure.rdf_max", c.measure.rdf_max);
   keys.read("measure.rdf_every", c.measure.rdf_every);
   keys.reject_unknown();
+  resolve_model_keys(c, keys);
   validate(c, keys);
   return c;
 }
@@ -307,6 +385,8 @@ RunConfig load_run_config(const std::filesystem::path& path, const std::vector<s
   }
 }
 
+std::vector<std::string> model_names() { return {hard_model, soft_model}; }
+
 toml::table RunConfig::to_toml() const {
   toml::array times;
   for (const double t : measure.histogram_times) times.push_back(t);
@@ -315,22 +395,36 @@ toml::table RunConfig::to_toml() const {
   if (drive.kind == "random_acceleration" && !drive.amplitude) {
     drive_table.insert("tune_window", static_cast<std::int64_t>(drive.tune_window));
   }
+  toml::table contact_table{{"restitution", contact.restitution}};
+  toml::table run_table;
+  if (hard()) {
+    contact_table.insert("elastic_below", contact.elastic_below);
+    drive_table.insert("interval", drive.interval);
+    run_table = toml::table{{"equilibration_time", run.equilibration_time},
+                            {"time", run.time},
+                            {"sample_interval", run.sample_interval}};
+  } else {
+    contact_table.insert("stiffness", contact.stiffness);
+    contact_table.insert("hamaker", contact.hamaker);
+    contact_table.insert("z0", contact.z0);
+    contact_table.insert("cohesion_range", contact.cohesion_range);
+    contact_table.insert("clamp_tensile", contact.clamp_tensile);
+    run_table = toml::table{{"dt", run.dt},
+                            {"equilibration_steps", run.equilibration_steps},
+                            {"steps", run.steps},
+                            {"sample_every", run.sample_every},
+                            {"threads", run.threads}};
+  }
+  run_table.insert("seed", run.seed);
+  run_table.insert("skin", run.skin);
   return toml::table{
-      {"system", toml::table{{"n_particles", system.n_particles}, {"phi", system.phi}, {"init", system.init}}},
-      {"contact", toml::table{{"stiffness", contact.stiffness},
-                              {"restitution", contact.restitution},
-                              {"hamaker", contact.hamaker},
-                              {"z0", contact.z0},
-                              {"cohesion_range", contact.cohesion_range},
-                              {"clamp_tensile", contact.clamp_tensile}}},
+      {"system", toml::table{{"model", system.model},
+                             {"n_particles", system.n_particles},
+                             {"phi", system.phi},
+                             {"init", system.init}}},
+      {"contact", contact_table},
       {"drive", drive_table},
-      {"run", toml::table{{"dt", run.dt},
-                          {"equilibration_steps", run.equilibration_steps},
-                          {"steps", run.steps},
-                          {"sample_every", run.sample_every},
-                          {"seed", run.seed},
-                          {"skin", run.skin},
-                          {"threads", run.threads}}},
+      {"run", run_table},
       {"measure", toml::table{{"histogram_times", times},
                               {"histogram_bins", measure.histogram_bins},
                               {"rdf_bins", measure.rdf_bins},

@@ -14,7 +14,14 @@
 
 namespace enskog {
 
+// The two models of enskog: the soft-sphere DEM of the paper (time-driven) and hard
+// spheres (event-driven), both selected by [system] model.
+inline constexpr const char* soft_model = "soft";
+inline constexpr const char* hard_model = "hard";
+std::vector<std::string> model_names();
+
 struct SystemSettings {
+  std::string model = soft_model;
   std::int64_t n_particles = 500;
   double phi = 0.3;
   std::string init = "fcc";
@@ -27,17 +34,26 @@ struct ContactSettings {
   double z0 = 8.0e-6;           // inner vdW cut-off of the surface distance
   double cohesion_range = 0.2;  // outer vdW cut-off of the surface distance (0.1 d)
   bool clamp_tensile = false;   // clamp the dashpot so the contact force is never attractive
+  double elastic_below = 0.0;   // hard spheres: normal speed below which collisions are elastic
 };
 
+// Run length: the soft model counts steps (or takes times, converted to steps); the
+// hard model counts simulated time. Both kinds of keys are resolved so that each model's
+// own ones are always filled in.
 struct RunSettings {
   double dt = 1.0e-4;
   std::int64_t equilibration_steps = 20000;
   std::int64_t steps = 100000;
   std::int64_t sample_every = 100;
+  double equilibration_time = 20.0;  // hard model defaults
+  double time = 200.0;
+  double sample_interval = 0.2;
   std::int64_t seed = 1;
-  double skin = 0.1;  // measured fastest at phi = 0.3 and 0.54 (bench/)
+  double skin = 0.1;  // soft: measured fastest at phi = 0.3 and 0.54; hard: see hard_default_skin
   std::int64_t threads = 1;
 };
+inline constexpr double soft_default_skin = 0.1;
+inline constexpr double hard_default_skin = 1.4;
 
 struct MeasureSettings {
   std::vector<double> histogram_times;  // simulated times for velocity histograms
@@ -49,6 +65,7 @@ struct MeasureSettings {
 
 struct RunConfig {
   SystemSettings system;
+  [[nodiscard]] bool hard() const { return system.model == hard_model; }
   ContactSettings contact;
   DriveSettings drive;
   RunSettings run;

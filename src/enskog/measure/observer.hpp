@@ -1,5 +1,5 @@
 // Measurements are observers: the run loop hands each of them a Sample every
-// sample_every steps, and at the end each writes its files and its part of
+// sample_every steps (soft) or sample_interval (hard), and at the end each writes its files and its part of
 // summary.json. A new measurement is a new Observer subclass added in run/observers.
 #pragma once
 
@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "enskog/core/system.hpp"
+#include "enskog/hard/hard_sphere_engine.hpp"
 #include "enskog/soft/pair_forces.hpp"
 
 namespace enskog {
@@ -17,8 +18,9 @@ struct Sample {
   double time = 0.0;
   bool measuring = false;  // false during equilibration
   const System* system = nullptr;
-  const PairSums* pairs = nullptr;
-  double temperature = 0.0;  // instantaneous T of the velocities now
+  const PairSums* pairs = nullptr;            // soft model: the pair loop of this step
+  const CollisionSums* collisions = nullptr;  // hard model: the collisions since the last sample
+  double temperature = 0.0;                   // instantaneous T of the velocities now
 };
 
 class Observer {

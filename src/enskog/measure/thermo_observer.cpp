@@ -10,11 +10,19 @@
 namespace enskog {
 
 ThermoRow thermo_row(const Sample& s) {
-  const auto n = static_cast<double>(s.system->size());
-  const double norm = 3.0 * n * s.temperature;  // k_B = 1
   ThermoRow row{};
   row.time = s.time;
   row.temperature = s.temperature;
+  if (s.collisions != nullptr) {
+    // y = W / (3 N int T dt) with T = 2 E_k / (3 N): y = W / (2 int E_k dt).
+    const double integral = s.collisions->kinetic_time_integral;
+    row.y = integral > 0.0 ? s.collisions->virial / (2.0 * integral) : 0.0;
+    row.y_contact = row.y;
+    row.collisions = static_cast<double>(s.collisions->collisions);
+    return row;
+  }
+  const auto n = static_cast<double>(s.system->size());
+  const double norm = 3.0 * n * s.temperature;  // k_B = 1
   row.y_contact = norm > 0.0 ? s.pairs->virial_contact / norm : 0.0;
   row.y_cohesive = norm > 0.0 ? s.pairs->virial_cohesive / norm : 0.0;
   row.y = row.y_contact + row.y_cohesive;
@@ -23,15 +31,20 @@ ThermoRow thermo_row(const Sample& s) {
   return row;
 }
 
-ThermoObserver::ThermoObserver(const std::filesystem::path& timeseries_path) : out_(timeseries_path) {
+ThermoObserver::ThermoObserver(const std::filesystem::path& timeseries_path, bool hard_spheres)
+    : out_(timeseries_path), hard_(hard_spheres) {
   if (!out_) throw Error("cannot write " + timeseries_path.string());
-  out_ << "t,T,y,y_contact,y_cohesive,contacts,max_overlap_over_d\n";
+  out_ << (hard_ ? "t,T,y,collisions\n" : "t,T,y,y_contact,y_cohesive,contacts,max_overlap_over_d\n");
 }
 
 void ThermoObserver::observe(const Sample& sample) {
   last_ = thermo_row(sample);
-  out_ << fmt::format("{:.6f},{:.9g},{:.9g},{:.9g},{:.9g},{:.0f},{:.6g}\n", last_.time, last_.temperature, last_.y,
+  if (hard_) {
+    out_ << fmt::format("{:.6f},{:.9g},{:.9g},{:.0f}\n", last_.time, last_.temperature, last_.y, last_.collisions);
+  } else {
+    out_ << fmt::format("{:.6f},{:.9g},{:.9g},{:.9g},{:.9g},{:.0f},{:.6g}\n", last_.time, last_.temperature, last_.y,
                       last_.y_contact, last_.y_cohesive, last_.contacts, last_.max_overlap_over_d);
+  }
   if (sample.measuring) {
     measured_.push_back(last_);
     max_overlap_ = std::max(max_overlap_, last_.max_overlap_over_d);
@@ -52,9 +65,13 @@ void ThermoObserver::finish(const std::filesystem::path& /*dir*/, nlohmann::json
                           {"samples", e.samples}};
   };
   summary["y"] = estimate(&ThermoRow::y);
+  summary["T"] = estimate(&ThermoRow::temperature);
+  if (hard_) {
+    summary["collisions_per_sample"] = estimate(&ThermoRow::collisions);
+    return;
+  }
   summary["y_contact"] = estimate(&ThermoRow::y_contact);
   summary["y_cohesive"] = estimate(&ThermoRow::y_cohesive);
-  summary["T"] = estimate(&ThermoRow::temperature);
   summary["contacts"] = estimate(&ThermoRow::contacts);
   summary["max_overlap_over_d"] = max_overlap_;
 }

@@ -1,7 +1,9 @@
 // Temperature, excess compressibility y from the virial (eq 27) split into the contact
 // part and the cohesive part y3 (eq 28), contacts and the largest overlap: one row of
 // timeseries.csv per sample, streamed; time averages with block standard errors of
-// the measured samples.
+// the measured samples. For hard spheres y is the collisional virial of the collisions
+// since the previous sample, y = sum dp_i . r_ij / (3 N int T dt), and the row holds
+// the number of those collisions instead of contacts and overlaps.
 #pragma once
 
 #include <fstream>
@@ -12,14 +14,14 @@
 namespace enskog {
 
 struct ThermoRow {
-  double time, temperature, y, y_contact, y_cohesive, contacts, max_overlap_over_d;
+  double time, temperature, y, y_contact, y_cohesive, contacts, max_overlap_over_d, collisions;
 };
 
 ThermoRow thermo_row(const Sample& sample);
 
 class ThermoObserver final : public Observer {
  public:
-  explicit ThermoObserver(const std::filesystem::path& timeseries_path);
+  ThermoObserver(const std::filesystem::path& timeseries_path, bool hard_spheres);
   void observe(const Sample& sample) override;
   void finish(const std::filesystem::path& dir, nlohmann::json& summary) override;
   [[nodiscard]] const ThermoRow& last() const { return last_; }
@@ -27,6 +29,7 @@ class ThermoObserver final : public Observer {
 
  private:
   std::ofstream out_;
+  bool hard_;
   std::vector<ThermoRow> measured_;
   ThermoRow last_{};
   double max_overlap_ = 0.0;

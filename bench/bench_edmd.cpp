@@ -1,0 +1,43 @@
+// Collisions per second of the event-driven hard-sphere engine on one core: elastic
+// spheres from an FCC start at T = 1, timed after they have melted (or settled, in the
+// solid). usage: enskog_edmd_bench N PHI [COLLISIONS] [SKIN]
+// Prints: N phi skin collisions seconds collisions_per_second neighbours rebuilds_per_collision
+#include <fmt/format.h>
+
+#include <chrono>
+#include <cstdlib>
+
+#include "enskog/hard/hard_sphere_engine.hpp"
+#include "enskog/init/initial_state.hpp"
+
+int main(int argc, char** argv) {
+  using namespace enskog;
+  if (argc < 3) {
+    fmt::print(stderr, "usage: {} N PHI [COLLISIONS] [SKIN]\n", argv[0]);
+    return 2;
+  }
+  const auto n = static_cast<std::size_t>(std::atol(argv[1]));
+  const double phi = std::atof(argv[2]);
+  const double target = argc > 3 ? std::atof(argv[3]) : 2.0e7;
+  HardEngineSettings settings;
+  if (argc > 4) settings.skin = std::atof(argv[4]);
+  if (argc > 5) settings.cell_reach = std::atoi(argv[5]);
+  System system = make_positions("fcc", n, phi, 2.0, 1);
+  assign_maxwell_velocities(system, 1.0, 1);
+  HardSphereEngine engine(system, settings);
+  // Melt: 20 collisions per particle; then estimate the collision rate for the timing.
+  double t = 0.0;
+  while (engine.collisions() < 20 * n) engine.advance_to(t += 0.1);
+  const double rate = static_cast<double>(engine.collisions()) / t;
+  const double span = target / rate;
+  const std::uint64_t c0 = engine.collisions();
+  const std::uint64_t r0 = engine.list_rebuilds();
+  const auto start = std::chrono::steady_clock::now();
+  engine.advance_to(t + span);
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const auto done = static_cast<double>(engine.collisions() - c0);
+  (void)r0;
+  fmt::print("{} {} {} {:.0f} {:.3f} {:.4g} {:.2f} {:.3f} {:.3f}\n", n, phi, settings.skin, done, wall, done / wall,
+             engine.mean_neighbors(), static_cast<double>(engine.list_rebuilds() - r0) / done, static_cast<double>(engine.stale_events()) / static_cast<double>(engine.collisions()));
+  return 0;
+}

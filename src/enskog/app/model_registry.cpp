@@ -1,0 +1,33 @@
+#include "enskog/app/model_registry.hpp"
+
+#include <map>
+
+#include "enskog/core/error.hpp"
+
+namespace enskog {
+
+namespace {
+
+const std::map<std::string, ModelRunner>& registry() {
+  static const std::map<std::string, ModelRunner> runners = {
+      {soft_model, &run_soft_model},
+      {hard_model, &run_hard_model},
+  };
+  return runners;
+}
+
+}  // namespace
+
+std::vector<std::string> registered_models() {
+  std::vector<std::string> names;
+  for (const auto& [name, runner] : registry()) names.push_back(name);
+  return names;
+}
+
+ModelRunner model_runner(const std::string& name) {
+  const auto it = registry().find(name);
+  if (it == registry().end()) throw Error("system.model", "\"" + name + "\"", "is not a registered model");
+  return it->second;
+}
+
+}  // namespace enskog

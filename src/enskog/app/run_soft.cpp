@@ -1,0 +1,123 @@
+// The soft-sphere run loop: equilibration and measurement in steps of dt.
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#include "enskog/app/model_registry.hpp"
+#include "enskog/app/progress.hpp"
+#include "enskog/core/error.hpp"
+#include "enskog/drive/registry.hpp"
+#include "enskog/soft/soft_sphere_engine.hpp"
+
+namespace enskog {
+
+namespace {
+
+// Below about 8000 particles per thread the threads' start-up and barriers cost more
+// than they save (measured at N = 500: 2 threads run at a quarter of 1 thread's speed).
+int threads_to_use(std::int64_t requested, std::size_t particles) {
+  const auto useful = static_cast<std::int64_t>(std::max<std::size_t>(1, particles / 8000));
+  return static_cast<int>(std::min(requested, useful));
+}
+
+void check_stability(const Sample& sample, const ThermoRow& row) {
+  if (!std::isfinite(row.temperature) || !std::isfinite(row.y)) {
+    throw Error(
+        fmt::format("run unstable at t = {:.4f}: non-finite temperature or pressure; "
+                    "likely run.dt too large for contact.stiffness",
+                    sample.time));
+  }
+  if (row.max_overlap_over_d > 0.05) {
+    throw Error(
+        fmt::format("run unstable at t = {:.4f}: overlap {:.3g} d exceeds 0.05 d; "
+                    "contact.stiffness too low for the temperature, or cohesion too strong",
+                    sample.time, row.max_overlap_over_d));
+  }
+}
+
+}  // namespace
+
+void run_soft_model(RunContext& ctx) {
+  const RunConfig& config = ctx.config;
+  System& system = ctx.system;
+  const NormalContactLaw law = make_contact_law(config.contact, system.mass, system.diameter);
+
+  DriverContext driver_context;
+  driver_context.seed = static_cast<std::uint64_t>(config.run.seed);
+  driver_context.initial_amplitude = random_acceleration_guess(config, system, config.run.dt);
+  driver_context.equilibration_steps = static_cast<std::uint64_t>(config.run.equilibration_steps);
+  const auto driver = make_driver(config.drive, driver_context);
+
+  SoftEngineSettings engine_settings;
+  engine_settings.dt = config.run.dt;
+  engine_settings.skin = config.run.skin;
+  engine_settings.threads = threads_to_use(config.run.threads, system.size());
+  SoftSphereEngine engine(system, law, engine_settings, *driver);
+
+  const auto equilibration = static_cast<std::uint64_t>(config.run.equilibration_steps);
+  const auto total = equilibration + static_cast<std::uint64_t>(config.run.steps);
+  const auto every = static_cast<std::uint64_t>(config.run.sample_every);
+  const auto observe = [&](std::uint64_t step) {
+    Sample sample;
+    sample.step = step;
+    sample.time = system.time;
+    sample.measuring = step > equilibration;
+    sample.system = &system;
+    sample.pairs = &engine.pair_sums();
+    sample.temperature = temperature(system);
+    ctx.observe(sample);
+    check_stability(sample, ctx.thermo.last());
+  };
+
+  Progress progress(ctx.options.progress, total);
+  observe(0);
+  if (equilibration == 0) driver->end_equilibration();
+  std::chrono::steady_clock::time_point measure_start = std::chrono::steady_clock::now();
+  // Advance to the next sample or to the end of equilibration, whichever comes first.
+  for (std::uint64_t step = 0; step < total;) {
+    std::uint64_t next = std::min(total, (step / every + 1) * every);
+    if (step < equilibration) next = std::min(next, equilibration);
+    engine.advance(next - step);
+    step = next;
+    if (step % every == 0) {
+      observe(step);
+      progress.update(step, system.time, ctx.thermo.last().y);
+    }
+    if (step == equilibration) {
+      driver->end_equilibration();
+      measure_start = std::chrono::steady_clock::now();
+    }
+  }
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - measure_start).count();
+  progress.finish();
+
+  auto& summary = ctx.summary;
+  const double reduced_mass = 0.5 * system.mass;
+  const double ad12 = config.contact.hamaker * system.diameter / 12.0;
+  auto& derived = summary["derived"];
+  derived["damping_eta"] = law.spring.damping;
+  derived["collision_time"] = law.spring.collision_time(reduced_mass);
+  derived["steps_per_collision"] = law.spring.collision_time(reduced_mass) / config.run.dt;
+  derived["cohesion_outer_range"] = law.cohesion.active() ? config.contact.cohesion_range : 0.0;
+  // eq 21: w = |U_min| / k_B T, and eq 23: F_vdW(Z0) / F_contact at an overlap of 0.005 d.
+  derived["cohesion_w"] = ad12 / (config.contact.z0 * config.drive.temperature);
+  derived["cohesion_force_ratio"] =
+      ad12 / (config.contact.z0 * config.contact.z0) / (0.005 * config.contact.stiffness * system.diameter);
+  summary["driver"] = driver->describe();
+  summary["neighbor_list"] = {{"skin", config.run.skin},
+                              {"builds", engine.neighbors().builds()},
+                              {"pairs_per_particle", static_cast<double>(engine.neighbors().pair_count()) /
+                                                         static_cast<double>(system.size())}};
+  summary["performance"] = {
+      {"wall_seconds", wall},
+      {"measured_steps", config.run.steps},
+      {"threads", config.run.threads},
+      {"threads_used", engine_settings.threads},
+      {"particle_steps_per_second",
+       wall > 0.0 ? static_cast<double>(config.run.steps) * static_cast<double>(system.size()) / wall : 0.0},
+  };
+}
+
+}  // namespace enskog

@@ -1,0 +1,144 @@
+// The event-driven hard-sphere engine: free flights between binary collisions, one
+// pending event per particle in a tournament tree, collision counters to recognise
+// stale events, and per-particle neighbour shells (Smallenburg-style neighbour lists)
+// so that a prediction scans only the few spheres a particle can reach.
+//
+// Each particle i keeps the neighbours whose shell centres lie within d + skin of its
+// own centre c_i (its position at its last list build); it must rebuild its list when
+// it has moved skin/2 from c_i, which is one of its events. Positions are advanced
+// lazily: a particle's state is (r, v, t) and it is moved only when it takes part in an
+// event ("delayed states"). advance_to(t) leaves every particle at time t and copies the
+// state into the System, which the observers and drivers read and write.
+//
+// The engine keeps its own working copy in a layout that suits events (one cache line
+// per particle, since an event touches a few random particles whole), and the System
+// remains the owner of the state between calls.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "enskog/core/system.hpp"
+#include "enskog/hard/event_tree.hpp"
+
+namespace enskog {
+
+struct HardEngineSettings {
+  double restitution = 1.0;
+  double skin = 0.6;           // neighbour shell: list radius d + skin, rebuild after skin/2
+  double elastic_below = 0.0;  // normal speed below which collisions are elastic (0: never)
+  int cell_reach = 2;          // cells of (d + skin) / reach: finer cells, fewer centres tested
+};
+
+// What the collisions did since the last reset, for the observers: the collisional
+// virial and the time integral of the kinetic energy give y = W / (2 int E_k dt).
+struct CollisionSums {
+  std::uint64_t collisions = 0;
+  double virial = 0.0;               // sum of dp_i . r_ij
+  double kinetic_time_integral = 0.0;  // int E_k dt
+  double duration = 0.0;
+};
+
+class HardSphereEngine {
+ public:
+  // The System must hold non-overlapping spheres; throws enskog::Error if two overlap.
+  HardSphereEngine(System& system, const HardEngineSettings& settings);
+
+  // Runs every event before time t, then moves all particles to t and writes them into
+  // the System (positions folded into the box).
+  void advance_to(double t);
+  // After a driver changed the System's velocities (at the System's time): take them
+  // over and predict every event again.
+  void reload_velocities();
+  // Multiplies every velocity by s: the same flights, faster, so every pending event
+  // stays valid and only its time from now changes (O(N), no predictions).
+  void scale_velocities(double s);
+
+  [[nodiscard]] const CollisionSums& sums() const { return sums_; }
+  void reset_sums() { sums_ = CollisionSums{}; }
+  [[nodiscard]] std::uint64_t collisions() const { return collisions_; }
+  [[nodiscard]] std::uint64_t list_rebuilds() const { return rebuilds_; }
+  [[nodiscard]] std::uint64_t stale_events() const { return stale_; }
+  [[nodiscard]] double mean_neighbors() const;
+  [[nodiscard]] double kinetic_energy() const { return kinetic_; }
+
+  // For tests: the smallest gap |r_ij| - d over all pairs at the current event time
+  // (O(N^2)), and a callback after every event.
+  [[nodiscard]] double smallest_gap() const;
+  void set_event_hook(void (*hook)(void*, const HardSphereEngine&), void* context) {
+    hook_ = hook;
+    hook_context_ = context;
+  }
+  [[nodiscard]] double time() const { return now_; }
+
+ private:
+  // One cache line per particle: the state at time t and the collision counter.
+  struct alignas(64) Body {
+    double x, y, z, t;
+    double vx, vy, vz;
+    std::uint32_t count;
+    std::uint32_t cell;
+  };
+  struct Event {
+    std::int32_t partner;  // the other sphere, or shell_exit
+    std::uint32_t partner_count;
+  };
+  static constexpr std::int32_t shell_exit = -1;
+
+  void build_all_lists();
+  void rebuild_list(std::uint32_t i);
+  void add_neighbor(std::uint32_t i, std::uint32_t j);
+  void remove_neighbor(std::uint32_t i, std::uint32_t j);
+  void grow_lists();
+  void predict(std::uint32_t i);
+  void collide_pair(std::uint32_t i, std::uint32_t j);
+  void move_to_now(Body& b) const;
+  [[nodiscard]] double min_image(double d) const;
+  [[nodiscard]] std::uint32_t cell_of(double x, double y, double z) const;
+  void insert_in_cell(std::uint32_t i);
+  void remove_from_cell(std::uint32_t i);
+  template <class Visit>
+  void for_each_center_near(std::uint32_t i, Visit visit) const;
+  void check_collapse();
+
+  System& system_;
+  HardEngineSettings settings_;
+  double length_, inv_length_, diameter2_, list_radius2_, half_skin2_;
+  double now_ = 0.0;
+
+  std::vector<Body> bodies_;
+  std::vector<Event> events_;
+  EventTree tree_;
+  // Neighbour lists: fixed capacity per particle, grown when one fills.
+  std::vector<std::uint32_t> neighbors_;
+  std::vector<std::uint32_t> neighbor_count_;
+  std::uint32_t capacity_ = 32;
+  // Shell centres, and a cell grid over them: cells of at least (d + skin) / reach, a
+  // stencil of (2 reach + 1)^3 cells, each cell a contiguous block of its centres.
+  struct Center {
+    double x, y, z;
+    std::uint32_t index;
+  };
+  std::vector<double> cx_, cy_, cz_;
+  int cells_per_side_ = 1;
+  int reach_ = 1;
+  double cell_size_ = 0.0;
+  std::uint32_t cell_capacity_ = 16;
+  std::vector<Center> cell_members_;
+  std::vector<std::uint32_t> cell_count_;
+  std::vector<std::uint32_t> slot_;  // where particle i sits in its cell
+  void grow_cells();
+
+  double kinetic_ = 0.0;
+  double last_event_time_ = 0.0;
+  CollisionSums sums_;
+  std::uint64_t collisions_ = 0, rebuilds_ = 0, stale_ = 0;
+  std::uint64_t collapse_check_collisions_ = 0;
+  double collapse_check_time_ = 0.0;
+  double thermal_time_ = 0.0;
+
+  void (*hook_)(void*, const HardSphereEngine&) = nullptr;
+  void* hook_context_ = nullptr;
+};
+
+}  // namespace enskog
