@@ -45,9 +45,8 @@ Action add_run_command(CLI::App& app) {
       fmt::print("hard spheres: N = {}, phi = {}, e = {}, drive = {}\n", config.system.n_particles, config.system.phi,
                  config.contact.restitution, config.drive.kind);
     } else {
-      fmt::print("N = {}, phi = {}, e = {}, K = {}, A = {}, drive = {}\n", config.system.n_particles,
-                 config.system.phi, config.contact.restitution, config.contact.stiffness, config.contact.hamaker,
-                 config.drive.kind);
+      fmt::print("N = {}, phi = {}, e = {}, K = {}, A = {}, drive = {}\n", config.system.n_particles, config.system.phi,
+                 config.contact.restitution, config.contact.stiffness, config.contact.hamaker, config.drive.kind);
     }
     fmt::print("y  = {:.5f} +- {:.5f}   (block {} samples)\n", y["mean"].get<double>(), y["stderr"].get<double>(),
                y["block_length_samples"].get<std::size_t>());

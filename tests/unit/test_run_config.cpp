@@ -90,8 +90,86 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"section_not_table", "system = 3\n", {}, "system"},
         BadCase{"override_unknown", "", {"run.step=10"}, "run.step"},
         BadCase{"override_malformed", "", {"phi=0.3"}, "--set"},
-        BadCase{"override_bad_value", "", {"system.phi=abc"}, "system.phi"}),
+        BadCase{"override_bad_value", "", {"system.phi=abc"}, "system.phi"},
+        // The hard model: run length in simulated time, no soft-sphere contact or step keys.
+        BadCase{"unknown_model", "[system]\nmodel = \"lennard_jones\"\n", {}, "system.model"},
+        BadCase{"model_not_string", "[system]\nmodel = 1\n", {}, "system.model"},
+        BadCase{
+            "hard_with_stiffness", "[system]\nmodel = \"hard\"\n[contact]\nstiffness = 7e4\n", {}, "contact.stiffness"},
+        BadCase{"hard_with_dt", "[system]\nmodel = \"hard\"\n[run]\ndt = 1e-4\n", {}, "run.dt"},
+        BadCase{"hard_with_steps", "[system]\nmodel = \"hard\"\n[run]\nsteps = 1000\n", {}, "run.steps"},
+        BadCase{"hard_with_threads", "[system]\nmodel = \"hard\"\n", {"run.threads=2"}, "run.threads"},
+        BadCase{"soft_with_elastic_below", "[contact]\nelastic_below = 0.01\n", {}, "contact.elastic_below"},
+        BadCase{
+            "soft_with_drive_interval", "[system]\nmodel = \"soft\"\n[drive]\ninterval = 0.1\n", {}, "drive.interval"},
+        BadCase{"hard_time_zero", "[system]\nmodel = \"hard\"\n[run]\ntime = 0.0\n", {}, "run.time"},
+        BadCase{"hard_time_negative", "[system]\nmodel = \"hard\"\n[run]\ntime = -5.0\n", {}, "run.time"},
+        BadCase{"hard_equilibration_negative",
+                "[system]\nmodel = \"hard\"\n[run]\nequilibration_time = -1.0\n",
+                {},
+                "run.equilibration_time"},
+        BadCase{"hard_sample_interval_above_time",
+                "[system]\nmodel = \"hard\"\n[run]\ntime = 1.0\nsample_interval = 2.0\n",
+                {},
+                "run.sample_interval"},
+        BadCase{"hard_sample_interval_zero",
+                "[system]\nmodel = \"hard\"\n[run]\nsample_interval = 0.0\n",
+                {},
+                "run.sample_interval"},
+        BadCase{
+            "hard_drive_interval_zero", "[system]\nmodel = \"hard\"\n[drive]\ninterval = 0.0\n", {}, "drive.interval"},
+        BadCase{"hard_drive_interval_negative",
+                "[system]\nmodel = \"hard\"\n[drive]\ninterval = -0.1\n",
+                {},
+                "drive.interval"},
+        BadCase{"hard_elastic_below_negative",
+                "[system]\nmodel = \"hard\"\n[contact]\nelastic_below = -0.01\n",
+                {},
+                "contact.elastic_below"},
+        BadCase{"hard_skin_above_2d", "[system]\nmodel = \"hard\"\n[run]\nskin = 4.5\n", {}, "run.skin"},
+        BadCase{"soft_time_and_steps", "[run]\ntime = 2.0\nsteps = 20000\n", {}, "run.steps"},
+        BadCase{"soft_sample_interval_and_every",
+                "[run]\nsample_interval = 0.01\nsample_every = 100\n",
+                {},
+                "run.sample_every"}),
     [](const auto& info) { return std::string(info.param.name); });
+
+TEST(RunConfig, SoftModelConvertsTimesToSteps) {
+  const RunConfig c =
+      parse_run_config(parse("[run]\ndt = 5e-5\nequilibration_time = 0.5\ntime = 2.0\nsample_interval = 0.01\n"));
+  EXPECT_FALSE(c.hard());
+  EXPECT_EQ(c.run.equilibration_steps, 10000);
+  EXPECT_EQ(c.run.steps, 40000);
+  EXPECT_EQ(c.run.sample_every, 200);
+  // The times are resolved from the step counts, so both kinds agree.
+  EXPECT_DOUBLE_EQ(c.run.time, 40000 * 5e-5);
+  EXPECT_DOUBLE_EQ(c.run.sample_interval, 200 * 5e-5);
+  EXPECT_DOUBLE_EQ(c.run.skin, soft_default_skin);
+  // The resolved table holds the steps and reads back to the same run.
+  const RunConfig again = parse_run_config(c.to_toml());
+  EXPECT_EQ(again.run.steps, 40000);
+  EXPECT_EQ(again.run.sample_every, 200);
+  EXPECT_EQ(again.run.equilibration_steps, 10000);
+}
+
+TEST(RunConfig, HardModelKeepsTimesAndItsOwnDefaults) {
+  const RunConfig c =
+      parse_run_config(parse("[system]\nmodel = \"hard\"\n[contact]\nrestitution = 0.9\nelastic_below = 1e-3\n"
+                             "[drive]\ninterval = 0.5\n[run]\ntime = 30.0\nsample_interval = 0.25\n"));
+  EXPECT_TRUE(c.hard());
+  EXPECT_DOUBLE_EQ(c.run.time, 30.0);
+  EXPECT_DOUBLE_EQ(c.run.sample_interval, 0.25);
+  EXPECT_DOUBLE_EQ(c.drive.interval, 0.5);
+  EXPECT_DOUBLE_EQ(c.contact.elastic_below, 1e-3);
+  EXPECT_DOUBLE_EQ(c.run.skin, hard_default_skin);
+  const toml::table resolved = c.to_toml();
+  EXPECT_FALSE(resolved.at_path("run.steps"));  // the soft keys stay out of a hard config
+  EXPECT_FALSE(resolved.at_path("contact.stiffness"));
+  const RunConfig again = parse_run_config(resolved);
+  EXPECT_TRUE(again.hard());
+  EXPECT_DOUBLE_EQ(again.run.time, 30.0);
+  EXPECT_DOUBLE_EQ(again.contact.elastic_below, 1e-3);
+}
 
 TEST(RunConfig, MissingFileAndDirectoryAreErrors) {
   EXPECT_THROW(load_run_config("/nonexistent/config.toml"), Error);

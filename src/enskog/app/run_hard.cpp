@@ -106,7 +106,7 @@ void run_hard_model(RunContext& ctx) {
   const double n = static_cast<double>(system.size());
   const double t_mean = ctx.thermo.measured().empty() ? config.drive.temperature : [&] {
     double sum = 0.0;
-    for (const auto& r : ctx.thermo.measured()) sum += r.temperature;
+    for (const auto& r : ctx.thermo.measured()) sum += r.temperature_mean;
     return sum / static_cast<double>(ctx.thermo.measured().size());
   }();
   summary["derived"]["restitution"] = config.contact.restitution;

@@ -1,13 +1,13 @@
 // The event calendar of the event-driven engine: each particle has one pending event
-// (single-event scheme), and a complete binary tournament tree over the particles keeps
-// the earliest. Setting a particle's event time walks one leaf-to-root path (log2 N
-// pairwise minima, no branches on the data, siblings adjacent in memory); the next
-// event is the root. For N up to 10^6 this beats a heap with position tracking and
-// needs no invalidation of its own: stale events are recognised by collision counters.
+// (single-event scheme), and a complete 4-ary tournament tree over the particles keeps
+// the earliest. Setting a particle's event time walks one leaf-to-root path, taking the
+// minimum of four siblings at each level (the four share one cache line), so an update
+// costs log4 N cache lines where a binary tree or heap costs log2 N; the next event is
+// the root. Stale events need no removal: the engine recognises them by collision
+// counters.
 #pragma once
 
 #include <algorithm>
-#include <bit>
 #include <cstddef>
 #include <cstdint>
 #include <limits>
@@ -20,37 +20,67 @@ class EventTree {
   explicit EventTree(std::size_t n = 0) { reset(n); }
 
   void reset(std::size_t n) {
-    leaves_ = std::bit_ceil(std::max<std::size_t>(n, 2));
-    nodes_.assign(2 * leaves_, Node{std::numeric_limits<double>::infinity(), 0});
-    for (std::size_t i = 0; i < leaves_; ++i) nodes_[leaves_ + i].index = static_cast<std::uint32_t>(i);
-    for (std::size_t k = leaves_ - 1; k >= 1; --k) nodes_[k] = earlier(nodes_[2 * k], nodes_[2 * k + 1]);
+    // Levels from the root (1 node) down to the leaves (4^depth >= n), each level's
+    // offset a multiple of 4 nodes so that sibling groups are aligned.
+    levels_.clear();
+    std::size_t width = 1;
+    std::size_t offset = 0;
+    for (;;) {
+      levels_.push_back(offset);
+      offset += std::max<std::size_t>(width, 4);
+      if (width >= std::max<std::size_t>(n, 2)) break;
+      width *= 4;
+    }
+    leaf_width_ = width;
+    nodes_.assign(offset, Node{never_time(), 0});
+    for (std::size_t i = 0; i < leaf_width_; ++i) leaf(i) = Node{never_time(), static_cast<std::uint32_t>(i)};
+    rebuild();
   }
 
   void set(std::size_t i, double time) {
-    std::size_t k = leaves_ + i;
-    nodes_[k].time = time;
-    for (k >>= 1U; k >= 1; k >>= 1U) nodes_[k] = earlier(nodes_[2 * k], nodes_[2 * k + 1]);
+    leaf(i).time = time;
+    std::size_t p = i;
+    for (std::size_t level = levels_.size() - 1; level > 0; --level) {
+      p >>= 2U;
+      nodes_[levels_[level - 1] + p] = earliest(&nodes_[levels_[level] + 4 * p]);
+    }
   }
   // Sets every time at once and rebuilds in O(N) (after a global change of the events).
   template <class TimeOf>
   void set_all(std::size_t n, TimeOf time_of) {
-    for (std::size_t i = 0; i < n; ++i) nodes_[leaves_ + i].time = time_of(i);
-    for (std::size_t k = leaves_ - 1; k >= 1; --k) nodes_[k] = earlier(nodes_[2 * k], nodes_[2 * k + 1]);
+    for (std::size_t i = 0; i < n; ++i) leaf(i).time = time_of(i);
+    rebuild();
   }
 
-  [[nodiscard]] std::size_t next() const { return nodes_[1].index; }
-  [[nodiscard]] double next_time() const { return nodes_[1].time; }
-  [[nodiscard]] double time(std::size_t i) const { return nodes_[leaves_ + i].time; }
+  [[nodiscard]] std::size_t next() const { return nodes_[0].index; }
+  [[nodiscard]] double next_time() const { return nodes_[0].time; }
+  [[nodiscard]] double time(std::size_t i) const { return nodes_[levels_.back() + i].time; }
 
  private:
-  struct Node {
+  struct alignas(16) Node {
     double time;
     std::uint32_t index;
   };
-  // Ties go to the left child, so the order of simultaneous events is deterministic.
-  static Node earlier(const Node& a, const Node& b) { return b.time < a.time ? b : a; }
+  static constexpr double never_time() { return std::numeric_limits<double>::infinity(); }
+  Node& leaf(std::size_t i) { return nodes_[levels_.back() + i]; }
+  // The earliest of four siblings; ties go to the leftmost, so simultaneous events are
+  // taken in a fixed order.
+  static Node earliest(const Node* c) {
+    const Node& a = c[1].time < c[0].time ? c[1] : c[0];
+    const Node& b = c[3].time < c[2].time ? c[3] : c[2];
+    return b.time < a.time ? b : a;
+  }
+  void rebuild() {
+    std::size_t width = leaf_width_;
+    for (std::size_t level = levels_.size() - 1; level > 0; --level) {
+      width /= 4;
+      for (std::size_t p = 0; p < width; ++p)
+        nodes_[levels_[level - 1] + p] = earliest(&nodes_[levels_[level] + 4 * p]);
+    }
+  }
 
-  std::size_t leaves_ = 0;
+  std::vector<std::size_t> levels_;  // offset of each level, root first
+  std::size_t leaf_width_ = 0;
   std::vector<Node> nodes_;
 };
 

@@ -5,9 +5,11 @@
 #include <algorithm>
 #include <cassert>
 #include <cmath>
+#include <limits>
 
 #include "enskog/core/error.hpp"
 #include "enskog/hard/collision_rule.hpp"
+#include "enskog/hard/simd.hpp"
 
 namespace enskog {
 
@@ -31,17 +33,24 @@ HardSphereEngine::HardSphereEngine(System& system, const HardEngineSettings& set
       settings_(settings),
       length_(system.box.length()),
       inv_length_(1.0 / system.box.length()),
-      diameter2_(system.diameter * system.diameter),
-      list_radius2_((system.diameter + settings.skin) * (system.diameter + settings.skin)),
+      diameter0_(system.diameter),
+      growth_(settings.growth_rate),
+      list_radius2_(std::pow(std::max(system.diameter, settings.list_diameter) + settings.skin, 2)),
       half_skin2_(0.25 * settings.skin * settings.skin),
-      now_(system.time) {
-  const std::size_t n = system.size();
-  if (!(settings.skin > 0.0) || length_ < 2.0 * (system.diameter + settings.skin)) {
+      now_(system.time),
+      t0_(system.time),
+      n_(system.size()) {
+  const std::size_t n = n_;
+  const double list_diameter = std::max(system.diameter, settings.list_diameter);
+  if (!(settings.skin > 0.0) || length_ < 2.0 * (list_diameter + settings.skin)) {
     throw Error("run.skin", fmt::format("{}", settings.skin),
                 fmt::format("must be > 0 with d + skin <= L/2 = {}", 0.5 * length_));
   }
   const auto& p = system.particles;
-  bodies_.resize(n);
+  // One more body, never reached (NaN position, at rest): the padding of a pack of neighbours.
+  bodies_.resize(n + 1);
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  bodies_[n] = Body{nan, nan, nan, nan, 0.0, 0.0, 0.0, 0, 0};
   for (std::size_t i = 0; i < n; ++i) {
     bodies_[i] = Body{p.x[i], p.y[i], p.z[i], now_, p.vx[i], p.vy[i], p.vz[i], 0, 0};
     kinetic_ += 0.5 * system.mass * (p.vx[i] * p.vx[i] + p.vy[i] * p.vy[i] + p.vz[i] * p.vz[i]);
@@ -50,17 +59,20 @@ HardSphereEngine::HardSphereEngine(System& system, const HardEngineSettings& set
   tree_.reset(n);
   neighbor_count_.assign(n, 0);
   neighbors_.assign(n * capacity_, 0);
+  reverse_.assign(n * capacity_, 0);
   cx_.resize(n);
   cy_.resize(n);
   cz_.resize(n);
   reach_ = settings.cell_reach;
-  cells_per_side_ = static_cast<int>(std::floor(length_ * reach_ / (system.diameter + settings.skin)));
+  cells_per_side_ = static_cast<int>(std::floor(length_ * reach_ / (list_diameter + settings.skin)));
   if (cells_per_side_ < 2 * reach_ + 1) cells_per_side_ = 1;  // the stencil would visit cells twice
   cell_size_ = length_ / cells_per_side_;
   const auto cells = static_cast<std::size_t>(cells_per_side_) * cells_per_side_ * cells_per_side_;
-  cell_capacity_ = std::max<std::uint32_t>(16, static_cast<std::uint32_t>(4 * n / cells));
+  // Room for four times the mean occupancy, a whole number of packs (grown if a cell fills).
+  cell_capacity_ = std::max<std::uint32_t>(8, static_cast<std::uint32_t>(4 * n / cells + 4) & ~3U);
   cell_count_.assign(cells, 0);
-  cell_members_.resize(cells * cell_capacity_);
+  for (auto* v : {&cell_x_, &cell_y_, &cell_z_}) v->assign(cells * cell_capacity_, 0.0);
+  cell_index_.assign(cells * cell_capacity_, 0);
   slot_.assign(n, 0);
   build_all_lists();
   last_event_time_ = now_;
@@ -88,11 +100,16 @@ std::uint32_t HardSphereEngine::cell_of(double x, double y, double z) const {
 
 void HardSphereEngine::grow_cells() {
   const std::uint32_t grown = 2 * cell_capacity_;
-  std::vector<Center> members(cell_count_.size() * grown);
-  for (std::size_t c = 0; c < cell_count_.size(); ++c) {
-    std::copy_n(&cell_members_[c * cell_capacity_], cell_count_[c], &members[c * grown]);
-  }
-  cell_members_ = std::move(members);
+  const std::size_t cells = cell_count_.size();
+  const auto regrow = [&](auto& v) {
+    std::remove_reference_t<decltype(v)> w(cells * grown);
+    for (std::size_t c = 0; c < cells; ++c) std::copy_n(&v[c * cell_capacity_], cell_count_[c], &w[c * grown]);
+    v = std::move(w);
+  };
+  regrow(cell_x_);
+  regrow(cell_y_);
+  regrow(cell_z_);
+  regrow(cell_index_);
   cell_capacity_ = grown;
 }
 
@@ -101,26 +118,57 @@ void HardSphereEngine::insert_in_cell(std::uint32_t i) {
   if (cell_count_[cell] == cell_capacity_) grow_cells();
   bodies_[i].cell = cell;
   slot_[i] = cell_count_[cell]++;
-  cell_members_[std::size_t{cell} * cell_capacity_ + slot_[i]] = Center{cx_[i], cy_[i], cz_[i], i};
+  const std::size_t at = std::size_t{cell} * cell_capacity_ + slot_[i];
+  cell_x_[at] = cx_[i];
+  cell_y_[at] = cy_[i];
+  cell_z_[at] = cz_[i];
+  cell_index_[at] = i;
 }
 
 void HardSphereEngine::remove_from_cell(std::uint32_t i) {
   const std::uint32_t cell = bodies_[i].cell;
-  Center* members = &cell_members_[std::size_t{cell} * cell_capacity_];
-  const std::uint32_t last = --cell_count_[cell];
-  members[slot_[i]] = members[last];
-  slot_[members[last].index] = slot_[i];
+  const std::size_t base = std::size_t{cell} * cell_capacity_;
+  const std::size_t last = base + --cell_count_[cell];
+  const std::size_t at = base + slot_[i];
+  cell_x_[at] = cell_x_[last];
+  cell_y_[at] = cell_y_[last];
+  cell_z_[at] = cell_z_[last];
+  cell_index_[at] = cell_index_[last];
+  slot_[cell_index_[at]] = slot_[i];
 }
 
-// Calls visit(j, dx, dy, dz) for every centre j != i in the stencil around i's cell, with
-// (dx, dy, dz) the minimum-image vector c_j - c_i.
+// Calls visit(j, r2) for every centre j != i within the list radius of c_i, scanning the
+// stencil of cells around i's cell a pack of centres at a time.
 template <class Visit>
 void HardSphereEngine::for_each_center_near(std::uint32_t i, Visit visit) const {
+  using namespace simd;
   const double xi = cx_[i], yi = cy_[i], zi = cz_[i];
+  const Pack radius2 = set1(list_radius2_);
+  const auto scan_cell = [&](std::size_t c, double sx, double sy, double sz) {
+    const std::size_t base = c * cell_capacity_;
+    const std::uint32_t count = cell_count_[c];
+    const Pack bx = set1(sx - xi), by = set1(sy - yi), bz = set1(sz - zi);
+    for (std::uint32_t k = 0; k < count; k += width) {
+      const Pack dx = add(load(&cell_x_[base + k]), bx);
+      const Pack dy = add(load(&cell_y_[base + k]), by);
+      const Pack dz = add(load(&cell_z_[base + k]), bz);
+      const Pack r2 = add(add(mul(dx, dx), mul(dy, dy)), mul(dz, dz));
+      unsigned hits = bits(less(r2, radius2));
+      if (count - k < static_cast<std::uint32_t>(width)) hits &= (1U << (count - k)) - 1U;
+      while (hits != 0) {
+        const int lane = __builtin_ctz(hits);
+        hits &= hits - 1U;
+        const std::uint32_t j = cell_index_[base + k + static_cast<std::uint32_t>(lane)];
+        if (j != i) visit(j);
+      }
+    }
+  };
   if (cells_per_side_ == 1) {
+    // A small box: every centre, by minimum image.
     for (std::uint32_t k = 0; k < cell_count_[0]; ++k) {
-      const Center& c = cell_members_[k];
-      if (c.index != i) visit(c.index, min_image(c.x - xi), min_image(c.y - yi), min_image(c.z - zi));
+      const std::uint32_t j = cell_index_[k];
+      const double dx = min_image(cell_x_[k] - xi), dy = min_image(cell_y_[k] - yi), dz = min_image(cell_z_[k] - zi);
+      if (j != i && dx * dx + dy * dy + dz * dz < list_radius2_) visit(j);
     }
     return;
   }
@@ -132,22 +180,27 @@ void HardSphereEngine::for_each_center_near(std::uint32_t i, Visit visit) const 
     shift = c < 0 ? -length_ : (c >= m ? length_ : 0.0);
     return c < 0 ? c + m : (c >= m ? c - m : c);
   };
+  // Squared distance from c_i to the slab of cells at offset o along one axis (0 for
+  // its own slab): stencil cells farther than the list radius are skipped.
+  const auto gap2 = [&](double u, int c, int o) {
+    const double g = o < 0 ? u - c * cell_size_ : (o > 0 ? (c + 1) * cell_size_ - u : 0.0);
+    return o == 0 ? 0.0 : g * g;
+  };
   for (int ox = -reach_; ox <= reach_; ++ox) {
+    const double gx = gap2(xi, ix, ox);
+    if (gx >= list_radius2_) continue;
     double sx = 0.0;
     const int cx = wrap(ix + ox, sx);
     for (int oy = -reach_; oy <= reach_; ++oy) {
+      const double gxy = gx + gap2(yi, iy, oy);
+      if (gxy >= list_radius2_) continue;
       double sy = 0.0;
       const int cy = wrap(iy + oy, sy);
       for (int oz = -reach_; oz <= reach_; ++oz) {
+        if (gxy + gap2(zi, iz, oz) >= list_radius2_) continue;
         double sz = 0.0;
         const int cz = wrap(iz + oz, sz);
-        const std::size_t c = static_cast<std::size_t>((cx * m + cy) * m + cz);
-        const Center* members = &cell_members_[c * cell_capacity_];
-        const double bx = sx - xi, by = sy - yi, bz = sz - zi;
-        for (std::uint32_t k = 0; k < cell_count_[c]; ++k) {
-          const Center& cj = members[k];
-          if (cj.index != i) visit(cj.index, cj.x + bx, cj.y + by, cj.z + bz);
-        }
+        scan_cell(static_cast<std::size_t>((cx * m + cy) * m + cz), sx, sy, sz);
       }
     }
   }
@@ -155,34 +208,49 @@ void HardSphereEngine::for_each_center_near(std::uint32_t i, Visit visit) const 
 
 void HardSphereEngine::grow_lists() {
   const std::uint32_t grown = 2 * capacity_;
-  std::vector<std::uint32_t> lists(bodies_.size() * grown, 0);
-  for (std::size_t i = 0; i < bodies_.size(); ++i) {
-    std::copy_n(&neighbors_[i * capacity_], neighbor_count_[i], &lists[i * grown]);
-  }
-  neighbors_ = std::move(lists);
+  const auto regrow = [&](std::vector<std::uint32_t>& v) {
+    std::vector<std::uint32_t> w(n_ * grown, 0);
+    for (std::size_t i = 0; i < n_; ++i) std::copy_n(&v[i * capacity_], neighbor_count_[i], &w[i * grown]);
+    v = std::move(w);
+  };
+  regrow(neighbors_);
+  regrow(reverse_);
   capacity_ = grown;
 }
 
-void HardSphereEngine::add_neighbor(std::uint32_t i, std::uint32_t j) {
-  if (neighbor_count_[i] == capacity_) grow_lists();
-  neighbors_[std::size_t{i} * capacity_ + neighbor_count_[i]++] = j;
+// Lists are symmetric, and each entry knows where its mirror sits in the other list,
+// so that a pair is removed in O(1).
+void HardSphereEngine::add_pair(std::uint32_t i, std::uint32_t j) {
+  if (std::max(neighbor_count_[i], neighbor_count_[j]) + simd::width >= capacity_) grow_lists();
+  const std::uint32_t a = neighbor_count_[i]++;
+  const std::uint32_t b = neighbor_count_[j]++;
+  neighbors_[std::size_t{i} * capacity_ + a] = j;
+  reverse_[std::size_t{i} * capacity_ + a] = b;
+  neighbors_[std::size_t{j} * capacity_ + b] = i;
+  reverse_[std::size_t{j} * capacity_ + b] = a;
 }
 
-void HardSphereEngine::remove_neighbor(std::uint32_t i, std::uint32_t j) {
-  std::uint32_t* list = &neighbors_[std::size_t{i} * capacity_];
-  const std::uint32_t count = neighbor_count_[i];
-  for (std::uint32_t k = 0; k < count; ++k) {
-    if (list[k] == j) {
-      list[k] = list[count - 1];
-      --neighbor_count_[i];
-      return;
+void HardSphereEngine::remove_all_pairs(std::uint32_t i) {
+  const std::size_t base_i = std::size_t{i} * capacity_;
+  for (std::uint32_t a = 0; a < neighbor_count_[i]; ++a) {
+    const std::uint32_t j = neighbors_[base_i + a];
+    const std::size_t base_j = std::size_t{j} * capacity_;
+    const std::uint32_t b = reverse_[base_i + a];
+    const std::uint32_t last = --neighbor_count_[j];
+    if (b != last) {
+      // Move j's last entry (pointing at m, mirrored at m's slot c) into the hole.
+      const std::uint32_t m = neighbors_[base_j + last];
+      const std::uint32_t c = reverse_[base_j + last];
+      neighbors_[base_j + b] = m;
+      reverse_[base_j + b] = c;
+      reverse_[std::size_t{m} * capacity_ + c] = b;
     }
   }
-  assert(false && "neighbour lists are symmetric");
+  neighbor_count_[i] = 0;
 }
 
 void HardSphereEngine::build_all_lists() {
-  const std::size_t n = bodies_.size();
+  const std::size_t n = n_;
   for (std::uint32_t i = 0; i < n; ++i) {
     Body& b = bodies_[i];
     b.x -= length_ * std::floor(b.x * inv_length_);
@@ -195,17 +263,15 @@ void HardSphereEngine::build_all_lists() {
   }
   // Each pair once (j > i). Overlaps are refused here, where the state enters.
   for (std::uint32_t i = 0; i < n; ++i) {
-    for_each_center_near(i, [&](std::uint32_t j, double dx, double dy, double dz) {
+    for_each_center_near(i, [&](std::uint32_t j) {
       if (j < i) return;
+      const double dx = min_image(cx_[j] - cx_[i]), dy = min_image(cy_[j] - cy_[i]), dz = min_image(cz_[j] - cz_[i]);
       const double r2 = dx * dx + dy * dy + dz * dz;
-      if (r2 < diameter2_ * (1.0 - 1e-12)) {
+      if (r2 < diameter0_ * diameter0_ * (1.0 - 1e-12)) {
         throw Error(fmt::format("hard spheres {} and {} overlap in the initial state (distance {:.9g} < d = {})",
                                 system_.particles.id[i], system_.particles.id[j], std::sqrt(r2), system_.diameter));
       }
-      if (r2 < list_radius2_) {
-        add_neighbor(i, j);
-        add_neighbor(j, i);
-      }
+      add_pair(i, j);
     });
   }
 }
@@ -221,44 +287,104 @@ void HardSphereEngine::rebuild_list(std::uint32_t i) {
       *u -= length_;
     }
   }
-  const std::uint32_t* list = &neighbors_[std::size_t{i} * capacity_];
-  for (std::uint32_t k = 0; k < neighbor_count_[i]; ++k) remove_neighbor(list[k], i);
-  neighbor_count_[i] = 0;
+  remove_all_pairs(i);
   remove_from_cell(i);
   cx_[i] = b.x;
   cy_[i] = b.y;
   cz_[i] = b.z;
   insert_in_cell(i);
-  for_each_center_near(i, [&](std::uint32_t j, double dx, double dy, double dz) {
-    if (dx * dx + dy * dy + dz * dz < list_radius2_) {
-      add_neighbor(i, j);
-      add_neighbor(j, i);
-    }
-  });
+  for_each_center_near(i, [&](std::uint32_t j) { add_pair(i, j); });
   ++rebuilds_;
 }
 
-void HardSphereEngine::predict(std::uint32_t i) {
+namespace {
+
+// Positions (x, y, z, t) and velocities of the bodies in one pack, lane by lane.
+struct PackedBodies {
+  simd::Pack x, y, z, t, vx, vy, vz;
+};
+
+template <class Body>
+PackedBodies gather(const Body* const* b) {
+  PackedBodies p;
+#if defined(__AVX2__)
+  simd::transpose(&b[0]->x, &b[1]->x, &b[2]->x, &b[3]->x, p.x, p.y, p.z, p.t);
+  simd::Pack unused;
+  simd::transpose(&b[0]->vx, &b[1]->vx, &b[2]->vx, &b[3]->vx, p.vx, p.vy, p.vz, unused);
+#elif defined(__SSE2__)
+  const auto pair = [&](const double* a0, const double* a1, simd::Pack& lo, simd::Pack& hi) {
+    const simd::Pack u = _mm_load_pd(a0), v = _mm_load_pd(a1);
+    lo = _mm_unpacklo_pd(u, v);
+    hi = _mm_unpackhi_pd(u, v);
+  };
+  pair(&b[0]->x, &b[1]->x, p.x, p.y);
+  pair(&b[0]->z, &b[1]->z, p.z, p.t);
+  pair(&b[0]->vx, &b[1]->vx, p.vx, p.vy);
+  simd::Pack unused;
+  pair(&b[0]->vz, &b[1]->vz, p.vz, unused);
+#else
+  p = PackedBodies{b[0]->x, b[0]->y, b[0]->z, b[0]->t, b[0]->vx, b[0]->vy, b[0]->vz};
+#endif
+  return p;
+}
+
+}  // namespace
+
+template <bool Growing>
+void HardSphereEngine::predict_pack(std::uint32_t i) {
+  using namespace simd;
   Body& bi = bodies_[i];
   move_to_now(bi);
-  const Vec3 vi{bi.vx, bi.vy, bi.vz};
-  double best = shell_exit_time({bi.x - cx_[i], bi.y - cy_[i], bi.z - cz_[i]}, vi, half_skin2_);
-  std::int32_t partner = shell_exit;
-  const std::uint32_t* list = &neighbors_[std::size_t{i} * capacity_];
+  const double exit =
+      shell_exit_time({bi.x - cx_[i], bi.y - cy_[i], bi.z - cz_[i]}, {bi.vx, bi.vy, bi.vz}, half_skin2_);
+  std::uint32_t* list = &neighbors_[std::size_t{i} * capacity_];
   const std::uint32_t count = neighbor_count_[i];
-  for (std::uint32_t k = 0; k < count; ++k) {
-    const Body& bj = bodies_[list[k]];
-    const double dt = now_ - bj.t;
-    const Vec3 dr{min_image(bj.x + bj.vx * dt - bi.x), min_image(bj.y + bj.vy * dt - bi.y),
-                  min_image(bj.z + bj.vz * dt - bi.z)};
-    const double t = contact_time(dr, Vec3{bj.vx, bj.vy, bj.vz} - vi, diameter2_);
-    if (t < best) {
-      best = t;
-      partner = static_cast<std::int32_t>(list[k]);
-    }
+  // Pad the last pack with the body that never collides (lists keep `width` spare slots).
+  for (int l = 0; l < width; ++l) list[count + static_cast<std::uint32_t>(l)] = static_cast<std::uint32_t>(n_);
+  const Body* bodies = bodies_.data();
+  const Pack xi = set1(bi.x), yi = set1(bi.y), zi = set1(bi.z);
+  const Pack vxi = set1(bi.vx), vyi = set1(bi.vy), vzi = set1(bi.vz);
+  const Pack now = set1(now_), length = set1(length_), inv_length = set1(inv_length_);
+  const double sigma = diameter();
+  const Pack d2 = set1(sigma * sigma), infinite = set1(never), magic = set1(round_magic);
+  const Pack growth_diameter = set1(sigma * growth_), growth2 = set1(growth_ * growth_);
+  // Per lane: the earliest time so far and the list position it came from (-1: the exit).
+  Pack best = set1(exit);
+  Pack best_at = set1(-1.0);
+  alignas(32) double lane_positions[width];
+  for (int l = 0; l < width; ++l) lane_positions[l] = l;
+  Pack at = load(lane_positions);
+  const Pack step = set1(width);
+  const Body* pack[width];
+  for (std::uint32_t k = 0; k < count; k += width) {
+    for (int l = 0; l < width; ++l) pack[l] = bodies + list[k + static_cast<std::uint32_t>(l)];
+    const PackedBodies b = gather(pack);
+    const Pack dt = sub(now, b.t);
+    Pack dx = sub(add(b.x, mul(b.vx, dt)), xi);
+    Pack dy = sub(add(b.y, mul(b.vy, dt)), yi);
+    Pack dz = sub(add(b.z, mul(b.vz, dt)), zi);
+    dx = sub(dx, mul(length, round(mul(dx, inv_length), magic)));
+    dy = sub(dy, mul(length, round(mul(dy, inv_length), magic)));
+    dz = sub(dz, mul(length, round(mul(dz, inv_length), magic)));
+    const Pack t = contact_time<Pack, Growing>(dx, dy, dz, sub(b.vx, vxi), sub(b.vy, vyi), sub(b.vz, vzi), d2, infinite,
+                                               growth_diameter, growth2);
+    const Pack earlier = less(t, best);
+    best = select(earlier, t, best);
+    best_at = select(earlier, at, best_at);
+    at = add(at, step);
   }
+  alignas(32) double times[width];
+  alignas(32) double where[width];
+  store(times, best);
+  store(where, best_at);
+  int lane = 0;
+  for (int l = 1; l < width; ++l) {
+    if (times[l] < times[lane] || (times[l] == times[lane] && where[l] < where[lane])) lane = l;
+  }
+  const std::int32_t partner =
+      where[lane] < 0.0 ? shell_exit : static_cast<std::int32_t>(list[static_cast<int>(where[lane])]);
   events_[i] = Event{partner, partner >= 0 ? bodies_[static_cast<std::size_t>(partner)].count : 0U};
-  tree_.set(i, now_ + best);
+  tree_.set(i, now_ + times[lane]);
 }
 
 void HardSphereEngine::collide_pair(std::uint32_t i, std::uint32_t j) {
@@ -269,7 +395,8 @@ void HardSphereEngine::collide_pair(std::uint32_t i, std::uint32_t j) {
   const Vec3 r_ij{min_image(a.x - b.x), min_image(a.y - b.y), min_image(a.z - b.z)};
   Vec3 va{a.vx, a.vy, a.vz};
   Vec3 vb{b.vx, b.vy, b.vz};
-  const CollisionOutcome out = collide(r_ij, va, vb, system_.mass, settings_.restitution, settings_.elastic_below);
+  const CollisionOutcome out =
+      collide(r_ij, va, vb, system_.mass, settings_.restitution, settings_.elastic_below, growth_);
   a.vx = va.x;
   a.vy = va.y;
   a.vz = va.z;
@@ -284,7 +411,7 @@ void HardSphereEngine::collide_pair(std::uint32_t i, std::uint32_t j) {
   sums_.virial += out.virial;
   ++sums_.collisions;
   ++collisions_;
-  if (++collapse_check_collisions_ >= 100 * bodies_.size()) check_collapse();
+  if (++collapse_check_collisions_ >= 100 * n_) check_collapse();
 }
 
 void HardSphereEngine::check_collapse() {
@@ -292,19 +419,26 @@ void HardSphereEngine::check_collapse() {
   // them into a vanishing time. Compare with the time a thermal particle needs to
   // cross one diameter.
   const double elapsed = now_ - collapse_check_time_;
-  const double thermal_speed = std::sqrt(2.0 * kinetic_ / (3.0 * static_cast<double>(bodies_.size()) * system_.mass));
+  const double thermal_speed = std::sqrt(2.0 * kinetic_ / (3.0 * static_cast<double>(n_) * system_.mass));
   if (elapsed * thermal_speed < 1e-6 * system_.diameter) {
-    throw Error(fmt::format(
-        "inelastic collapse at t = {:.6g}: {} collisions in {:.3g} time units; raise contact.restitution, "
-        "or set contact.elastic_below (a normal speed below which collisions are elastic, e.g. {:.3g})",
-        now_, collapse_check_collisions_, elapsed, 1e-3 * thermal_speed));
+    throw Error(
+        fmt::format("inelastic collapse at t = {:.6g}: {} collisions in {:.3g} time units; raise contact.restitution, "
+                    "or set contact.elastic_below (a normal speed below which collisions are elastic, e.g. {:.3g})",
+                    now_, collapse_check_collisions_, elapsed, 1e-3 * thermal_speed));
   }
   collapse_check_collisions_ = 0;
   collapse_check_time_ = now_;
 }
 
-void HardSphereEngine::advance_to(double t) {
+bool HardSphereEngine::advance_to(double t, std::uint64_t collision_limit) {
+  if (!(t >= now_)) throw Error(fmt::format("hard-sphere engine: cannot advance to t = {} before now ({})", t, now_));
+  bool reached = true;
   while (tree_.next_time() < t) {
+    if (collisions_ >= collision_limit) {
+      t = now_;
+      reached = false;
+      break;
+    }
     now_ = tree_.next_time();
     const auto i = static_cast<std::uint32_t>(tree_.next());
     const Event ev = events_[i];
@@ -329,7 +463,7 @@ void HardSphereEngine::advance_to(double t) {
   // working copy stays within skin/2 of its shell centre).
   auto& p = system_.particles;
   double kinetic = 0.0;
-  for (std::size_t i = 0; i < bodies_.size(); ++i) {
+  for (std::size_t i = 0; i < n_; ++i) {
     Body& b = bodies_[i];
     move_to_now(b);
     p.x[i] = b.x - length_ * std::floor(b.x * inv_length_);
@@ -342,12 +476,14 @@ void HardSphereEngine::advance_to(double t) {
   }
   kinetic_ = 0.5 * system_.mass * kinetic;  // drop the round-off of the running sum
   system_.time = t;
+  system_.diameter = diameter();
+  return reached;
 }
 
 void HardSphereEngine::reload_velocities() {
   const auto& p = system_.particles;
   double kinetic = 0.0;
-  for (std::size_t i = 0; i < bodies_.size(); ++i) {
+  for (std::size_t i = 0; i < n_; ++i) {
     Body& b = bodies_[i];
     move_to_now(b);
     b.vx = p.vx[i];
@@ -357,12 +493,24 @@ void HardSphereEngine::reload_velocities() {
     kinetic += b.vx * b.vx + b.vy * b.vy + b.vz * b.vz;
   }
   kinetic_ = 0.5 * system_.mass * kinetic;
-  for (std::uint32_t i = 0; i < bodies_.size(); ++i) predict(i);
+  for (std::uint32_t i = 0; i < n_; ++i) predict(i);
 }
 
 void HardSphereEngine::scale_velocities(double s) {
+  if (!(s > 0.0 && std::isfinite(s))) throw Error(fmt::format("hard-sphere engine: velocity scale {} must be > 0", s));
   auto& p = system_.particles;
-  for (std::size_t i = 0; i < bodies_.size(); ++i) {
+  if (growth_ != 0.0) {
+    // Growing spheres: faster flights are not the same flights (the growth does not
+    // scale), so every event is predicted again.
+    for (std::size_t i = 0; i < n_; ++i) {
+      p.vx[i] *= s;
+      p.vy[i] *= s;
+      p.vz[i] *= s;
+    }
+    reload_velocities();
+    return;
+  }
+  for (std::size_t i = 0; i < n_; ++i) {
     Body& b = bodies_[i];
     move_to_now(b);
     b.vx *= s;
@@ -374,25 +522,25 @@ void HardSphereEngine::scale_velocities(double s) {
   }
   kinetic_ *= s * s;
   const double inv = 1.0 / s;
-  tree_.set_all(bodies_.size(), [&](std::size_t i) { return now_ + (tree_.time(i) - now_) * inv; });
+  tree_.set_all(n_, [&](std::size_t i) { return now_ + (tree_.time(i) - now_) * inv; });
 }
 
 double HardSphereEngine::mean_neighbors() const {
   double sum = 0.0;
   for (const auto c : neighbor_count_) sum += c;
-  return bodies_.empty() ? 0.0 : sum / static_cast<double>(bodies_.size());
+  return bodies_.empty() ? 0.0 : sum / static_cast<double>(n_);
 }
 
 double HardSphereEngine::smallest_gap() const {
   double smallest = never;
-  for (std::size_t i = 0; i < bodies_.size(); ++i) {
+  for (std::size_t i = 0; i < n_; ++i) {
     const Body& a = bodies_[i];
-    for (std::size_t j = i + 1; j < bodies_.size(); ++j) {
+    for (std::size_t j = i + 1; j < n_; ++j) {
       const Body& b = bodies_[j];
       const double dx = min_image((b.x + b.vx * (now_ - b.t)) - (a.x + a.vx * (now_ - a.t)));
       const double dy = min_image((b.y + b.vy * (now_ - b.t)) - (a.y + a.vy * (now_ - a.t)));
       const double dz = min_image((b.z + b.vz * (now_ - b.t)) - (a.z + a.vz * (now_ - a.t)));
-      smallest = std::min(smallest, std::sqrt(dx * dx + dy * dy + dz * dz) - system_.diameter);
+      smallest = std::min(smallest, std::sqrt(dx * dx + dy * dy + dz * dz) - diameter());
     }
   }
   return smallest;

@@ -16,6 +16,7 @@
 #pragma once
 
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 #include "enskog/core/system.hpp"
@@ -27,14 +28,18 @@ struct HardEngineSettings {
   double restitution = 1.0;
   double skin = 0.6;           // neighbour shell: list radius d + skin, rebuild after skin/2
   double elastic_below = 0.0;  // normal speed below which collisions are elastic (0: never)
-  int cell_reach = 2;          // cells of (d + skin) / reach: finer cells, fewer centres tested
+  int cell_reach = 1;          // cells of (d + skin) / reach: finer cells, fewer centres tested
+  // Lubachevsky-Stillinger compression: the diameter grows at this rate from the System's
+  // diameter; list_diameter is the largest it will reach (the lists are sized for it).
+  double growth_rate = 0.0;
+  double list_diameter = 0.0;  // 0: the System's diameter
 };
 
 // What the collisions did since the last reset, for the observers: the collisional
 // virial and the time integral of the kinetic energy give y = W / (2 int E_k dt).
 struct CollisionSums {
   std::uint64_t collisions = 0;
-  double virial = 0.0;               // sum of dp_i . r_ij
+  double virial = 0.0;                 // sum of dp_i . r_ij
   double kinetic_time_integral = 0.0;  // int E_k dt
   double duration = 0.0;
 };
@@ -45,8 +50,9 @@ class HardSphereEngine {
   HardSphereEngine(System& system, const HardEngineSettings& settings);
 
   // Runs every event before time t, then moves all particles to t and writes them into
-  // the System (positions folded into the box).
-  void advance_to(double t);
+  // the System (positions folded into the box). With a collision limit, stops after that
+  // many collisions in total and returns false, the System then at the last event.
+  bool advance_to(double t, std::uint64_t collision_limit = std::numeric_limits<std::uint64_t>::max());
   // After a driver changed the System's velocities (at the System's time): take them
   // over and predict every event again.
   void reload_velocities();
@@ -70,10 +76,11 @@ class HardSphereEngine {
     hook_context_ = context;
   }
   [[nodiscard]] double time() const { return now_; }
+  [[nodiscard]] double diameter() const { return diameter0_ + growth_ * (now_ - t0_); }
 
  private:
   // One cache line per particle: the state at time t and the collision counter.
-  struct alignas(64) Body {
+  struct alignas(64) Body {  // the layout gather() in the .cpp relies on
     double x, y, z, t;
     double vx, vy, vz;
     std::uint32_t count;
@@ -87,10 +94,12 @@ class HardSphereEngine {
 
   void build_all_lists();
   void rebuild_list(std::uint32_t i);
-  void add_neighbor(std::uint32_t i, std::uint32_t j);
-  void remove_neighbor(std::uint32_t i, std::uint32_t j);
+  void add_pair(std::uint32_t i, std::uint32_t j);
+  void remove_all_pairs(std::uint32_t i);
   void grow_lists();
-  void predict(std::uint32_t i);
+  void predict(std::uint32_t i) { growth_ == 0.0 ? predict_pack<false>(i) : predict_pack<true>(i); }
+  template <bool Growing>
+  void predict_pack(std::uint32_t i);
   void collide_pair(std::uint32_t i, std::uint32_t j);
   void move_to_now(Body& b) const;
   [[nodiscard]] double min_image(double d) const;
@@ -103,28 +112,30 @@ class HardSphereEngine {
 
   System& system_;
   HardEngineSettings settings_;
-  double length_, inv_length_, diameter2_, list_radius2_, half_skin2_;
+  double length_, inv_length_, diameter0_, growth_, list_radius2_, half_skin2_;
   double now_ = 0.0;
+  double t0_ = 0.0;    // when the diameter was diameter0_
+  std::size_t n_ = 0;  // particles; bodies_[n_] is a padding body that never collides
 
   std::vector<Body> bodies_;
   std::vector<Event> events_;
   EventTree tree_;
-  // Neighbour lists: fixed capacity per particle, grown when one fills.
+  // Neighbour lists: fixed capacity per particle, grown when one fills; reverse_ holds
+  // where each entry's mirror sits in the other particle's list.
   std::vector<std::uint32_t> neighbors_;
+  std::vector<std::uint32_t> reverse_;
   std::vector<std::uint32_t> neighbor_count_;
   std::uint32_t capacity_ = 32;
   // Shell centres, and a cell grid over them: cells of at least (d + skin) / reach, a
-  // stencil of (2 reach + 1)^3 cells, each cell a contiguous block of its centres.
-  struct Center {
-    double x, y, z;
-    std::uint32_t index;
-  };
+  // stencil of (2 reach + 1)^3 cells, each cell a contiguous block of its centres
+  // (coordinates and particle index, one array each, so a scan loads packs).
   std::vector<double> cx_, cy_, cz_;
   int cells_per_side_ = 1;
   int reach_ = 1;
   double cell_size_ = 0.0;
-  std::uint32_t cell_capacity_ = 16;
-  std::vector<Center> cell_members_;
+  std::uint32_t cell_capacity_ = 8;
+  std::vector<double> cell_x_, cell_y_, cell_z_;
+  std::vector<std::uint32_t> cell_index_;
   std::vector<std::uint32_t> cell_count_;
   std::vector<std::uint32_t> slot_;  // where particle i sits in its cell
   void grow_cells();

@@ -7,6 +7,7 @@
 
 #include "enskog/core/error.hpp"
 #include "enskog/core/rng.hpp"
+#include "enskog/init/lubachevsky_stillinger.hpp"
 #include "enskog/init/random_packing.hpp"
 
 namespace enskog {
@@ -19,6 +20,7 @@ const std::map<std::string, Placer>& registry() {
   static const std::map<std::string, Placer> placers = {
       {"fcc", [](System& s, std::uint64_t) { place_fcc(s); }},
       {"random", [](System& s, std::uint64_t seed) { place_random(s, seed); }},
+      {"lubachevsky_stillinger", [](System& s, std::uint64_t seed) { compress_lubachevsky_stillinger(s, seed); }},
   };
   return placers;
 }
@@ -42,7 +44,11 @@ System make_positions(const std::string& init, std::size_t n, double phi, double
   system.particles.resize(n);
   system.box = Box(box_length_for(n, phi, diameter));
   const auto it = registry().find(init);
-  if (it == registry().end()) throw Error("system.init", "\"" + init + "\"", "must be \"fcc\" or \"random\"");
+  if (it == registry().end()) {
+    std::string allowed;
+    for (const auto& name : init_names()) allowed += (allowed.empty() ? "\"" : ", \"") + name + "\"";
+    throw Error("system.init", "\"" + init + "\"", "must be one of " + allowed);
+  }
   it->second(system, seed);
   return system;
 }

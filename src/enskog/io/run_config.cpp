@@ -173,10 +173,16 @@ std::string quoted_list(const std::vector<std::string>& names) {
 
 // Keys that belong to one model only; giving one for the other model is an error.
 const std::vector<std::string>& soft_only_keys() {
-  static const std::vector<std::string> keys = {
-      "contact.stiffness", "contact.hamaker",   "contact.z0",         "contact.cohesion_range",
-      "contact.clamp_tensile", "run.dt",        "run.equilibration_steps", "run.steps",
-      "run.sample_every",  "run.threads"};
+  static const std::vector<std::string> keys = {"contact.stiffness",
+                                                "contact.hamaker",
+                                                "contact.z0",
+                                                "contact.cohesion_range",
+                                                "contact.clamp_tensile",
+                                                "run.dt",
+                                                "run.equilibration_steps",
+                                                "run.steps",
+                                                "run.sample_every",
+                                                "run.threads"};
   return keys;
 }
 const std::vector<std::string>& hard_only_keys() {
@@ -203,8 +209,7 @@ void resolve_model_keys(RunConfig& c, const KeyReader& keys) {
     if (!keys.has(time_key)) return;
     require(!keys.has(steps_key), time_key, render(value),
             std::string("cannot be given together with ") + steps_key + " (one sets the other)");
-    require(std::isfinite(value) && value >= 0.0 && value / c.run.dt < 9.0e15, time_key, render(value),
-            "must be >= 0");
+    require(std::isfinite(value) && value >= 0.0 && value / c.run.dt < 9.0e15, time_key, render(value), "must be >= 0");
     steps = std::llround(value / c.run.dt);
   };
   to_steps("run.equilibration_time", "run.equilibration_steps", c.run.equilibration_time, c.run.equilibration_steps);
@@ -264,7 +269,7 @@ void validate(const RunConfig& c, const KeyReader& keys) {
             std::to_string(sys.n_particles),
             "an FCC start needs N = 4 c^3 (32, 108, 256, 500, 864, 2048, 4000, 32000, ...)");
   }
-  if (sys.init == "random") {
+  if (sys.init == "random" || sys.init == "lubachevsky_stillinger") {
     require(sys.phi <= max_random_packing_fraction, "system.phi", render(sys.phi),
             "a random start allows phi in (0, 0.60]");
   }
@@ -400,9 +405,8 @@ toml::table RunConfig::to_toml() const {
   if (hard()) {
     contact_table.insert("elastic_below", contact.elastic_below);
     drive_table.insert("interval", drive.interval);
-    run_table = toml::table{{"equilibration_time", run.equilibration_time},
-                            {"time", run.time},
-                            {"sample_interval", run.sample_interval}};
+    run_table = toml::table{
+        {"equilibration_time", run.equilibration_time}, {"time", run.time}, {"sample_interval", run.sample_interval}};
   } else {
     contact_table.insert("stiffness", contact.stiffness);
     contact_table.insert("hamaker", contact.hamaker);
@@ -418,10 +422,9 @@ toml::table RunConfig::to_toml() const {
   run_table.insert("seed", run.seed);
   run_table.insert("skin", run.skin);
   return toml::table{
-      {"system", toml::table{{"model", system.model},
-                             {"n_particles", system.n_particles},
-                             {"phi", system.phi},
-                             {"init", system.init}}},
+      {"system",
+       toml::table{
+           {"model", system.model}, {"n_particles", system.n_particles}, {"phi", system.phi}, {"init", system.init}}},
       {"contact", contact_table},
       {"drive", drive_table},
       {"run", run_table},

@@ -19,6 +19,9 @@ ThermoRow thermo_row(const Sample& s) {
     row.y = integral > 0.0 ? s.collisions->virial / (2.0 * integral) : 0.0;
     row.y_contact = row.y;
     row.collisions = static_cast<double>(s.collisions->collisions);
+    const double n = static_cast<double>(s.system->size());
+    row.temperature_mean =
+        s.collisions->duration > 0.0 ? 2.0 * integral / (3.0 * n * s.collisions->duration) : s.temperature;
     return row;
   }
   const auto n = static_cast<double>(s.system->size());
@@ -34,16 +37,17 @@ ThermoRow thermo_row(const Sample& s) {
 ThermoObserver::ThermoObserver(const std::filesystem::path& timeseries_path, bool hard_spheres)
     : out_(timeseries_path), hard_(hard_spheres) {
   if (!out_) throw Error("cannot write " + timeseries_path.string());
-  out_ << (hard_ ? "t,T,y,collisions\n" : "t,T,y,y_contact,y_cohesive,contacts,max_overlap_over_d\n");
+  out_ << (hard_ ? "t,T,T_mean,y,collisions\n" : "t,T,y,y_contact,y_cohesive,contacts,max_overlap_over_d\n");
 }
 
 void ThermoObserver::observe(const Sample& sample) {
   last_ = thermo_row(sample);
   if (hard_) {
-    out_ << fmt::format("{:.6f},{:.9g},{:.9g},{:.0f}\n", last_.time, last_.temperature, last_.y, last_.collisions);
+    out_ << fmt::format("{:.6f},{:.9g},{:.9g},{:.9g},{:.0f}\n", last_.time, last_.temperature, last_.temperature_mean,
+                        last_.y, last_.collisions);
   } else {
     out_ << fmt::format("{:.6f},{:.9g},{:.9g},{:.9g},{:.9g},{:.0f},{:.6g}\n", last_.time, last_.temperature, last_.y,
-                      last_.y_contact, last_.y_cohesive, last_.contacts, last_.max_overlap_over_d);
+                        last_.y_contact, last_.y_cohesive, last_.contacts, last_.max_overlap_over_d);
   }
   if (sample.measuring) {
     measured_.push_back(last_);
@@ -65,7 +69,7 @@ void ThermoObserver::finish(const std::filesystem::path& /*dir*/, nlohmann::json
                           {"samples", e.samples}};
   };
   summary["y"] = estimate(&ThermoRow::y);
-  summary["T"] = estimate(&ThermoRow::temperature);
+  summary["T"] = estimate(hard_ ? &ThermoRow::temperature_mean : &ThermoRow::temperature);
   if (hard_) {
     summary["collisions_per_sample"] = estimate(&ThermoRow::collisions);
     return;

@@ -3,7 +3,8 @@
 // timeseries.csv per sample, streamed; time averages with block standard errors of
 // the measured samples. For hard spheres y is the collisional virial of the collisions
 // since the previous sample, y = sum dp_i . r_ij / (3 N int T dt), and the row holds
-// the number of those collisions instead of contacts and overlaps.
+// the number of those collisions and the time-averaged T of the interval instead of
+// contacts and overlaps; summary.json's T is then that time average (what y divides by).
 #pragma once
 
 #include <fstream>
@@ -15,6 +16,7 @@ namespace enskog {
 
 struct ThermoRow {
   double time, temperature, y, y_contact, y_cohesive, contacts, max_overlap_over_d, collisions;
+  double temperature_mean;  // hard spheres: time average of T since the previous sample
 };
 
 ThermoRow thermo_row(const Sample& sample);
