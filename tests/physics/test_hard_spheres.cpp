@@ -126,8 +126,9 @@ TEST_P(HardSpheresSolid, FccStaysCrystallineAndYOnSpeedy) {
     double sum = 0.0;
     double largest = 0.0;
     for (std::size_t i = 0; i < n; ++i) {
-      const double u2 = dot(s.box.minimum_image(s.particles.position(i) - sites[i]),
-                            s.box.minimum_image(s.particles.position(i) - sites[i]));
+      // The engine sorts the store for locality; the id names the lattice site.
+      const Vec3 u = s.box.minimum_image(s.particles.position(i) - sites[s.particles.id[i]]);
+      const double u2 = dot(u, u);
       sum += u2;
       largest = std::max(largest, u2);
     }

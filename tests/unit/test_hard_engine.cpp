@@ -195,10 +195,19 @@ TEST(HardEngine, HeadOnPairCollidesOnceAtTheAnalyticTime) {
 }
 
 // Largest minimum-image distance between the same particle in two systems.
+// Where each particle id sits in b (the engine reorders its System's store; ids stay).
+std::vector<std::size_t> index_by_id(const System& b) {
+  std::vector<std::size_t> where(b.size());
+  for (std::size_t k = 0; k < b.size(); ++k) where[b.particles.id[k]] = k;
+  return where;
+}
+
 double largest_difference(const System& a, const System& b) {
   double worst = 0.0;
+  const auto where = index_by_id(b);
   for (std::size_t i = 0; i < a.size(); ++i) {
-    const Vec3 dr = a.box.minimum_image(a.particles.position(i) - b.particles.position(i));
+    const std::size_t k = where[a.particles.id[i]];
+    const Vec3 dr = a.box.minimum_image(a.particles.position(i) - b.particles.position(k));
     worst = std::max(worst, norm(dr));
   }
   return worst;
@@ -206,8 +215,9 @@ double largest_difference(const System& a, const System& b) {
 
 double largest_velocity_difference(const System& a, const System& b) {
   double worst = 0.0;
+  const auto where = index_by_id(b);
   for (std::size_t i = 0; i < a.size(); ++i) {
-    worst = std::max(worst, norm(a.particles.velocity(i) - b.particles.velocity(i)));
+    worst = std::max(worst, norm(a.particles.velocity(i) - b.particles.velocity(where[a.particles.id[i]])));
   }
   return worst;
 }

@@ -40,4 +40,7 @@ struct Particles {
   }
 };
 
+// Applies the permutation `order` (new index -> old index) to every array of the store.
+void reorder_particles(Particles& p, const std::vector<std::uint32_t>& order, int threads = 1);
+
 }  // namespace enskog

@@ -1,5 +1,5 @@
 // The event calendar of the event-driven engine: each particle has one pending event
-// (single-event scheme), and a complete 4-ary tournament tree over the particles keeps
+// (single-event scheme), and a 4-ary tournament tree over the particles keeps
 // the earliest. Setting a particle's event time walks one leaf-to-root path, taking the
 // minimum of four siblings at each level (the four share one cache line), so an update
 // costs log4 N cache lines where a binary tree or heap costs log2 N; the next event is
@@ -13,6 +13,8 @@
 #include <limits>
 #include <vector>
 
+#include "enskog/core/huge_page_allocator.hpp"
+
 namespace enskog {
 
 class EventTree {
@@ -20,20 +22,21 @@ class EventTree {
   explicit EventTree(std::size_t n = 0) { reset(n); }
 
   void reset(std::size_t n) {
-    // Levels from the root (1 node) down to the leaves (4^depth >= n), each level's
-    // offset a multiple of 4 nodes so that sibling groups are aligned.
-    levels_.clear();
-    std::size_t width = 1;
-    std::size_t offset = 0;
-    for (;;) {
-      levels_.push_back(offset);
-      offset += std::max<std::size_t>(width, 4);
-      if (width >= std::max<std::size_t>(n, 2)) break;
-      width *= 4;
+    // Node counts from the leaves (n) up to the root (1), each level a quarter (rounded
+    // up) of the one below; a level is stored with room for four children per parent,
+    // padded with never-events, so every sibling group is whole and 64-byte aligned.
+    std::vector<std::size_t> counts{std::max<std::size_t>(n, 1)};
+    while (counts.back() > 1) counts.push_back((counts.back() + 3) / 4);
+    std::reverse(counts.begin(), counts.end());  // root first
+    counts_ = counts;
+    levels_.assign(counts.size(), 0);
+    std::size_t offset = 4;  // the root's group
+    for (std::size_t level = 1; level < counts.size(); ++level) {
+      levels_[level] = offset;
+      offset += 4 * counts[level - 1];
     }
-    leaf_width_ = width;
     nodes_.assign(offset, Node{never_time(), 0});
-    for (std::size_t i = 0; i < leaf_width_; ++i) leaf(i) = Node{never_time(), static_cast<std::uint32_t>(i)};
+    for (std::size_t i = 0; i < counts.back(); ++i) leaf(i).index = static_cast<std::uint32_t>(i);
     rebuild();
   }
 
@@ -71,17 +74,16 @@ class EventTree {
     return b.time < a.time ? b : a;
   }
   void rebuild() {
-    std::size_t width = leaf_width_;
     for (std::size_t level = levels_.size() - 1; level > 0; --level) {
-      width /= 4;
-      for (std::size_t p = 0; p < width; ++p)
+      for (std::size_t p = 0; p < counts_[level - 1]; ++p) {
         nodes_[levels_[level - 1] + p] = earliest(&nodes_[levels_[level] + 4 * p]);
+      }
     }
   }
 
   std::vector<std::size_t> levels_;  // offset of each level, root first
-  std::size_t leaf_width_ = 0;
-  std::vector<Node> nodes_;
+  std::vector<std::size_t> counts_;  // nodes in use on each level
+  std::vector<Node, HugePageAllocator<Node>> nodes_;
 };
 
 }  // namespace enskog

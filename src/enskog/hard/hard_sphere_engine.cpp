@@ -26,6 +26,40 @@ double shell_exit_time(const Vec3& p, const Vec3& v, double radius2) {
   return b >= 0.0 ? -c / (b + root) : (root - b) / a;
 }
 
+// Spreads the low 10 bits of v to every third bit (for a 30-bit Morton key).
+std::uint32_t spread_bits(std::uint32_t v) {
+  v &= 0x3FFU;
+  v = (v | (v << 16U)) & 0x030000FFU;
+  v = (v | (v << 8U)) & 0x0300F00FU;
+  v = (v | (v << 4U)) & 0x030C30C3U;
+  v = (v | (v << 2U)) & 0x09249249U;
+  return v;
+}
+
+// Sorts the particle store along a Morton curve over cells of about one diameter, so
+// that spheres near in space are near in memory (the events touch a particle's
+// neighbours at random otherwise).
+void sort_by_position(System& system) {
+  const double length = system.box.length();
+  const int m = std::clamp(static_cast<int>(length / std::max(system.diameter, 1e-12)), 1, 1024);
+  const double per_cell = m / length;
+  const auto& p = system.particles;
+  std::vector<std::uint64_t> keyed(p.size());
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const auto coord = [&](double u) {
+      const double folded = u - length * std::floor(u / length);
+      return static_cast<std::uint32_t>(std::clamp(static_cast<int>(folded * per_cell), 0, m - 1));
+    };
+    const std::uint64_t key =
+        spread_bits(coord(p.x[i])) | (spread_bits(coord(p.y[i])) << 1U) | (spread_bits(coord(p.z[i])) << 2U);
+    keyed[i] = (key << 32U) | i;
+  }
+  std::sort(keyed.begin(), keyed.end());
+  std::vector<std::uint32_t> order(p.size());
+  for (std::size_t k = 0; k < p.size(); ++k) order[k] = static_cast<std::uint32_t>(keyed[k] & 0xFFFFFFFFU);
+  reorder_particles(system.particles, order);
+}
+
 }  // namespace
 
 HardSphereEngine::HardSphereEngine(System& system, const HardEngineSettings& settings)
@@ -46,6 +80,7 @@ HardSphereEngine::HardSphereEngine(System& system, const HardEngineSettings& set
     throw Error("run.skin", fmt::format("{}", settings.skin),
                 fmt::format("must be > 0 with d + skin <= L/2 = {}", 0.5 * length_));
   }
+  if (settings.sort_by_position) sort_by_position(system);
   const auto& p = system.particles;
   // One more body, never reached (NaN position, at rest): the padding of a pack of neighbours.
   bodies_.resize(n + 1);
@@ -58,6 +93,13 @@ HardSphereEngine::HardSphereEngine(System& system, const HardEngineSettings& set
   events_.assign(n, Event{shell_exit, 0});
   tree_.reset(n);
   neighbor_count_.assign(n, 0);
+  // List room: the expected neighbour count (the list sphere at the mean density, plus
+  // half again for fluctuations) and a pack of padding; lists grow in steps when one fills.
+  {
+    const double volume = 4.0 / 3.0 * 3.14159265358979 * std::pow(list_diameter + settings.skin, 3);
+    const double expected = volume * static_cast<double>(n) / system.box.volume();
+    capacity_ = (static_cast<std::uint32_t>(1.5 * expected) + 2 * simd::width + 3U) & ~3U;
+  }
   neighbors_.assign(n * capacity_, 0);
   reverse_.assign(n * capacity_, 0);
   cx_.resize(n);
@@ -68,8 +110,8 @@ HardSphereEngine::HardSphereEngine(System& system, const HardEngineSettings& set
   if (cells_per_side_ < 2 * reach_ + 1) cells_per_side_ = 1;  // the stencil would visit cells twice
   cell_size_ = length_ / cells_per_side_;
   const auto cells = static_cast<std::size_t>(cells_per_side_) * cells_per_side_ * cells_per_side_;
-  // Room for four times the mean occupancy, a whole number of packs (grown if a cell fills).
-  cell_capacity_ = std::max<std::uint32_t>(8, static_cast<std::uint32_t>(4 * n / cells + 4) & ~3U);
+  // Room for twice the mean occupancy, a whole number of packs (grown if a cell fills).
+  cell_capacity_ = std::max<std::uint32_t>(8, static_cast<std::uint32_t>(2 * n / cells + 7) & ~3U);
   cell_count_.assign(cells, 0);
   for (auto* v : {&cell_x_, &cell_y_, &cell_z_}) v->assign(cells * cell_capacity_, 0.0);
   cell_index_.assign(cells * cell_capacity_, 0);
@@ -99,7 +141,7 @@ std::uint32_t HardSphereEngine::cell_of(double x, double y, double z) const {
 }
 
 void HardSphereEngine::grow_cells() {
-  const std::uint32_t grown = 2 * cell_capacity_;
+  const std::uint32_t grown = cell_capacity_ + 8;
   const std::size_t cells = cell_count_.size();
   const auto regrow = [&](auto& v) {
     std::remove_reference_t<decltype(v)> w(cells * grown);
@@ -207,9 +249,10 @@ void HardSphereEngine::for_each_center_near(std::uint32_t i, Visit visit) const 
 }
 
 void HardSphereEngine::grow_lists() {
-  const std::uint32_t grown = 2 * capacity_;
-  const auto regrow = [&](std::vector<std::uint32_t>& v) {
-    std::vector<std::uint32_t> w(n_ * grown, 0);
+  const std::uint32_t grown = capacity_ + 8;
+  if (grown > 65535) throw Error("hard-sphere engine: more than 65535 neighbours in one list (run.skin too large?)");
+  const auto regrow = [&](auto& v) {
+    std::remove_reference_t<decltype(v)> w(n_ * grown, 0);
     for (std::size_t i = 0; i < n_; ++i) std::copy_n(&v[i * capacity_], neighbor_count_[i], &w[i * grown]);
     v = std::move(w);
   };
@@ -225,9 +268,9 @@ void HardSphereEngine::add_pair(std::uint32_t i, std::uint32_t j) {
   const std::uint32_t a = neighbor_count_[i]++;
   const std::uint32_t b = neighbor_count_[j]++;
   neighbors_[std::size_t{i} * capacity_ + a] = j;
-  reverse_[std::size_t{i} * capacity_ + a] = b;
+  reverse_[std::size_t{i} * capacity_ + a] = static_cast<std::uint16_t>(b);
   neighbors_[std::size_t{j} * capacity_ + b] = i;
-  reverse_[std::size_t{j} * capacity_ + b] = a;
+  reverse_[std::size_t{j} * capacity_ + b] = static_cast<std::uint16_t>(a);
 }
 
 void HardSphereEngine::remove_all_pairs(std::uint32_t i) {
@@ -242,8 +285,8 @@ void HardSphereEngine::remove_all_pairs(std::uint32_t i) {
       const std::uint32_t m = neighbors_[base_j + last];
       const std::uint32_t c = reverse_[base_j + last];
       neighbors_[base_j + b] = m;
-      reverse_[base_j + b] = c;
-      reverse_[std::size_t{m} * capacity_ + c] = b;
+      reverse_[base_j + b] = static_cast<std::uint16_t>(c);
+      reverse_[std::size_t{m} * capacity_ + c] = static_cast<std::uint16_t>(b);
     }
   }
   neighbor_count_[i] = 0;

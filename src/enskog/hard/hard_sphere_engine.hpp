@@ -19,6 +19,7 @@
 #include <limits>
 #include <vector>
 
+#include "enskog/core/huge_page_allocator.hpp"
 #include "enskog/core/system.hpp"
 #include "enskog/hard/event_tree.hpp"
 
@@ -32,7 +33,8 @@ struct HardEngineSettings {
   // Lubachevsky-Stillinger compression: the diameter grows at this rate from the System's
   // diameter; list_diameter is the largest it will reach (the lists are sized for it).
   double growth_rate = 0.0;
-  double list_diameter = 0.0;  // 0: the System's diameter
+  double list_diameter = 0.0;    // 0: the System's diameter
+  bool sort_by_position = true;  // reorder the System's store along a Morton curve at the start
 };
 
 // What the collisions did since the last reset, for the observers: the collisional
@@ -47,6 +49,7 @@ struct CollisionSums {
 class HardSphereEngine {
  public:
   // The System must hold non-overlapping spheres; throws enskog::Error if two overlap.
+  // Reorders the System's particle store for locality (see sort_by_position; ids stay).
   HardSphereEngine(System& system, const HardEngineSettings& settings);
 
   // Runs every event before time t, then moves all particles to t and writes them into
@@ -117,25 +120,28 @@ class HardSphereEngine {
   double t0_ = 0.0;    // when the diameter was diameter0_
   std::size_t n_ = 0;  // particles; bodies_[n_] is a padding body that never collides
 
-  std::vector<Body> bodies_;
+  template <class T>
+  using BigVector = std::vector<T, HugePageAllocator<T>>;
+  BigVector<Body> bodies_;
   std::vector<Event> events_;
   EventTree tree_;
   // Neighbour lists: fixed capacity per particle, grown when one fills; reverse_ holds
   // where each entry's mirror sits in the other particle's list.
-  std::vector<std::uint32_t> neighbors_;
-  std::vector<std::uint32_t> reverse_;
+  BigVector<std::uint32_t> neighbors_;
+  BigVector<std::uint16_t> reverse_;
   std::vector<std::uint32_t> neighbor_count_;
-  std::uint32_t capacity_ = 32;
+  std::uint32_t capacity_ = 16;  // set from the density in the constructor
   // Shell centres, and a cell grid over them: cells of at least (d + skin) / reach, a
   // stencil of (2 reach + 1)^3 cells, each cell a contiguous block of its centres
-  // (coordinates and particle index, one array each, so a scan loads packs).
+  // (coordinates and particle index, one array each, so a scan loads packs; one block
+  // per cell holding all four was measured slower).
   std::vector<double> cx_, cy_, cz_;
   int cells_per_side_ = 1;
   int reach_ = 1;
   double cell_size_ = 0.0;
   std::uint32_t cell_capacity_ = 8;
-  std::vector<double> cell_x_, cell_y_, cell_z_;
-  std::vector<std::uint32_t> cell_index_;
+  BigVector<double> cell_x_, cell_y_, cell_z_;
+  BigVector<std::uint32_t> cell_index_;
   std::vector<std::uint32_t> cell_count_;
   std::vector<std::uint32_t> slot_;  // where particle i sits in its cell
   void grow_cells();

@@ -1,7 +1,6 @@
 #include "enskog/neighbor/verlet_list.hpp"
 
 #include <algorithm>
-#include <array>
 
 #include "enskog/core/error.hpp"
 #include "enskog/core/parallel.hpp"
@@ -9,25 +8,6 @@
 #include "enskog/neighbor/periodic_shift.hpp"
 
 namespace enskog {
-
-namespace {
-
-// Applies the permutation `order` (new index -> old index) to every array of the store.
-void reorder(Particles& p, const std::vector<std::uint32_t>& order, int threads) {
-  std::array<std::vector<double>*, 9> arrays{&p.x, &p.y, &p.z, &p.vx, &p.vy, &p.vz, &p.fx, &p.fy, &p.fz};
-#pragma omp parallel for schedule(static, 1) num_threads(threads) if (threads > 1)
-  for (std::size_t a = 0; a < arrays.size(); ++a) {
-    std::vector<double> tmp(order.size());
-    const auto& src = *arrays[a];
-    for (std::size_t k = 0; k < order.size(); ++k) tmp[k] = src[order[k]];
-    arrays[a]->swap(tmp);
-  }
-  std::vector<std::uint32_t> ids(p.size());
-  for (std::size_t k = 0; k < order.size(); ++k) ids[k] = p.id[order[k]];
-  p.id.swap(ids);
-}
-
-}  // namespace
 
 VerletList::VerletList(double cutoff, double skin, bool sort_by_cell, int threads)
     : cutoff_(cutoff), skin_(skin), sort_by_cell_(sort_by_cell), threads_(std::max(threads, 1)) {
@@ -46,7 +26,7 @@ void VerletList::build(System& system) {
                  [&](std::size_t begin, std::size_t end, int /*k*/) { wrap_positions(p, system.box, begin, end); });
   if (sort_by_cell_ && CellList::usable(system.box.length(), list_range)) {
     const CellList cells(system, list_range);
-    reorder(p, cells.order(), threads_);
+    reorder_particles(p, cells.order(), threads_);
     build_rows_from_cells(system, cells, list_range);
   } else {
     build_rows_from_pairs(system, list_range);
