@@ -9,9 +9,22 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 option(ENSKOG_BUILD_TESTS "Build the test suite" ON)
 option(ENSKOG_BUILD_BENCH "Build the benchmarks" ON)
 
-# The hot loops need SSE4 (x86-64-v2, every x86-64 CPU since 2009) to vectorise their
-# displacement checks; ENSKOG_ARCH=native or x86-64-v3 (AVX2) goes further, "" turns it off.
-set(ENSKOG_ARCH "x86-64-v2" CACHE STRING "Target architecture for -march on x86-64 (empty: compiler default)")
+# The hot loops need SSE4 (x86-64-v2, every x86-64 CPU since 2009) to vectorise the soft
+# engine's displacement checks; the hard engine's collision prediction runs 4 spheres at
+# a time with AVX2 (x86-64-v3, 20-35 % more collisions per second than with SSE2,
+# bench/bench_edmd.cpp). The default is v3 where the build machine has AVX2 and FMA, else
+# v2; -DENSKOG_ARCH=x86-64-v2 builds binaries for any x86-64, "" the compiler's default.
+# (native adds AVX-512 on some CPUs, which made the soft engine 7-10 % slower on AMD Zen 4.)
+set(enskog_default_arch "x86-64-v2")
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64" AND NOT DEFINED ENSKOG_ARCH)
+  include(CheckCXXSourceRuns)
+  check_cxx_source_runs("int main() { return __builtin_cpu_supports(\"avx2\") && __builtin_cpu_supports(\"fma\") ? 0 : 1; }"
+                        ENSKOG_HOST_HAS_AVX2)
+  if(ENSKOG_HOST_HAS_AVX2)
+    set(enskog_default_arch "x86-64-v3")
+  endif()
+endif()
+set(ENSKOG_ARCH "${enskog_default_arch}" CACHE STRING "Target architecture for -march on x86-64 (empty: compiler default)")
 if(ENSKOG_ARCH AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
   add_compile_options(-march=${ENSKOG_ARCH})
 endif()

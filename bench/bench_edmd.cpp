@@ -1,7 +1,9 @@
 // Collisions per second of the event-driven hard-sphere engine on one core: elastic
 // spheres from an FCC start at T = 1, timed after they have melted (or settled, in the
-// solid). usage: enskog_edmd_bench N PHI [COLLISIONS] [SKIN]
-// Prints: N phi skin collisions seconds collisions_per_second neighbours rebuilds_per_collision
+// solid). usage: enskog_edmd_bench N PHI [COLLISIONS] [SKIN] [CELL_REACH]
+// Prints: N phi skin collisions seconds collisions_per_second neighbours
+//         list_rebuilds_per_collision stale_events_per_collision
+// bench/edmd_speed.sh runs the points of issue 3 with it.
 #include <fmt/format.h>
 
 #include <chrono>

@@ -256,8 +256,8 @@ TEST(HardEngine, TrajectoryDoesNotDependOnTheSkin) {
   thick.skin = 1.4;
   HardSphereEngine engine_a(a, thin);
   HardSphereEngine engine_b(b, thick);
-  engine_a.advance_to(2.0);
-  engine_b.advance_to(2.0);
+  engine_a.advance_to(4.0);
+  engine_b.advance_to(4.0);
   EXPECT_GT(engine_a.collisions(), 1000U);
   EXPECT_EQ(engine_a.collisions(), engine_b.collisions());
   EXPECT_NE(engine_a.list_rebuilds(), engine_b.list_rebuilds());  // the two did differ inside

@@ -161,7 +161,9 @@ TEST(RunConfig, HardModelKeepsTimesAndItsOwnDefaults) {
   EXPECT_DOUBLE_EQ(c.run.sample_interval, 0.25);
   EXPECT_DOUBLE_EQ(c.drive.interval, 0.5);
   EXPECT_DOUBLE_EQ(c.contact.elastic_below, 1e-3);
-  EXPECT_DOUBLE_EQ(c.run.skin, hard_default_skin);
+  EXPECT_DOUBLE_EQ(c.run.skin, hard_default_skin(c.system.phi));
+  EXPECT_DOUBLE_EQ(hard_default_skin(0.3), 2.0);
+  EXPECT_DOUBLE_EQ(hard_default_skin(0.45), 1.4);
   const toml::table resolved = c.to_toml();
   EXPECT_FALSE(resolved.at_path("run.steps"));  // the soft keys stay out of a hard config
   EXPECT_FALSE(resolved.at_path("contact.stiffness"));

@@ -45,7 +45,11 @@ class EventTree {
     std::size_t p = i;
     for (std::size_t level = levels_.size() - 1; level > 0; --level) {
       p >>= 2U;
-      nodes_[levels_[level - 1] + p] = earliest(&nodes_[levels_[level] + 4 * p]);
+      Node& parent = nodes_[levels_[level - 1] + p];
+      const Node winner = earliest(&nodes_[levels_[level] + 4 * p]);
+      // An unchanged winner leaves every ancestor unchanged too.
+      if (winner.index == parent.index && winner.time == parent.time) return;
+      parent = winner;
     }
   }
   // Sets every time at once and rebuilds in O(N) (after a global change of the events).

@@ -19,8 +19,12 @@ using Placer = std::function<void(System&, std::uint64_t seed)>;
 const std::map<std::string, Placer>& registry() {
   static const std::map<std::string, Placer> placers = {
       {"fcc", [](System& s, std::uint64_t) { place_fcc(s); }},
-      {"random", [](System& s, std::uint64_t seed) { place_random(s, seed); }},
+      // Random starts: Lubachevsky-Stillinger compression ("random", also under its own
+      // name), or the faster soft compression, whose states have 4-14 times as many
+      // near-contacts as an equilibrium hard-sphere fluid (README, "Initial states").
+      {"random", [](System& s, std::uint64_t seed) { compress_lubachevsky_stillinger(s, seed); }},
       {"lubachevsky_stillinger", [](System& s, std::uint64_t seed) { compress_lubachevsky_stillinger(s, seed); }},
+      {"soft_compression", [](System& s, std::uint64_t seed) { place_random(s, seed); }},
   };
   return placers;
 }

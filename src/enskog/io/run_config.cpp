@@ -202,7 +202,7 @@ void resolve_model_keys(RunConfig& c, const KeyReader& keys) {
                   (hard ? "soft" : "hard") + " model)");
     }
   }
-  if (!keys.has("run.skin")) c.run.skin = hard ? hard_default_skin : soft_default_skin;
+  if (!keys.has("run.skin")) c.run.skin = hard ? hard_default_skin(c.system.phi) : soft_default_skin;
   if (hard) return;
   // Soft model: times are an alternative to step counts, not an addition.
   const auto to_steps = [&](const char* time_key, const char* steps_key, double value, std::int64_t& steps) {
@@ -269,7 +269,7 @@ void validate(const RunConfig& c, const KeyReader& keys) {
             std::to_string(sys.n_particles),
             "an FCC start needs N = 4 c^3 (32, 108, 256, 500, 864, 2048, 4000, 32000, ...)");
   }
-  if (sys.init == "random" || sys.init == "lubachevsky_stillinger") {
+  if (sys.init != "fcc") {
     require(sys.phi <= max_random_packing_fraction, "system.phi", render(sys.phi),
             "a random start allows phi in (0, 0.60]");
   }
@@ -391,6 +391,8 @@ RunConfig load_run_config(const std::filesystem::path& path, const std::vector<s
 }
 
 std::vector<std::string> model_names() { return {hard_model, soft_model}; }
+
+double hard_default_skin(double phi) { return std::clamp(2.0 - 4.0 * (phi - 0.3), 0.8, 2.4); }
 
 toml::table RunConfig::to_toml() const {
   toml::array times;

@@ -53,7 +53,9 @@ struct RunSettings {
   std::int64_t threads = 1;
 };
 inline constexpr double soft_default_skin = 0.1;
-inline constexpr double hard_default_skin = 1.4;
+// The hard model's neighbour shell, fastest measured at phi = 0.3 (2.0) and 0.45 (1.4)
+// with bench/edmd_speed.sh, interpolated linearly in phi and held in [0.8, 2.4].
+double hard_default_skin(double phi);
 
 struct MeasureSettings {
   std::vector<double> histogram_times;  // simulated times for velocity histograms

@@ -1,0 +1,30 @@
+#!/usr/bin/env bash
+# Collisions per second of the hard-sphere engine on one core, at the four points of
+# issue 3: N = 500 and 32000, phi = 0.3 and 0.45, elastic spheres from an FCC start,
+# timed after melting (bench/bench_edmd.cpp). This machine's speed wanders by 10-30 %
+# from minute to minute, so each point runs REPEATS times (default 3) and the best rate
+# is reported, beside the target of issue 3 (twice the rate quoted there for the fastest
+# public EDMD code; that code is not run here).
+# usage: [REPEATS=3] [COLLISIONS=5e6] bench/edmd_speed.sh
+set -euo pipefail
+here=$(cd "$(dirname "$0")" && pwd)
+root=$(cd "$here/.." && pwd)
+bench=${ENSKOG_EDMD_BENCH:-$root/build/release/bench/enskog_edmd_bench}
+[[ -x $bench ]] || { echo "build first: cmake --preset release && cmake --build --preset release" >&2; exit 1; }
+repeats=${REPEATS:-3}
+collisions=${COLLISIONS:-5e6}
+# N phi skin target (collisions/s); the skins are the fastest measured at each phi.
+points=("500 0.3 2.0 1.2e6" "500 0.45 1.4 1.94e6" "32000 0.3 2.0 7.4e5" "32000 0.45 1.4 1.18e6")
+printf "%6s %5s %5s %14s %12s %7s %10s %9s\n" N phi skin collisions/s target ratio neighbours rebuilds
+for point in "${points[@]}"; do
+  read -r n phi skin target <<<"$point"
+  best=0 line=""
+  for ((r = 0; r < repeats; r++)); do
+    out=$("$bench" "$n" "$phi" "$collisions" "$skin")
+    rate=$(awk '{print $6}' <<<"$out")
+    if awk -v a="$rate" -v b="$best" 'BEGIN { exit !(a > b) }'; then best=$rate line=$out; fi
+  done
+  read -r _ _ _ _ _ _ neighbours rebuilds _ <<<"$line"
+  awk -v n="$n" -v phi="$phi" -v skin="$skin" -v rate="$best" -v target="$target" -v nb="$neighbours" -v rb="$rebuilds" \
+    'BEGIN { printf "%6d %5.2f %5.1f %14.4g %12.4g %7.2f %10.1f %9.3f\n", n, phi, skin, rate, target, rate / target, nb, rb }'
+done
