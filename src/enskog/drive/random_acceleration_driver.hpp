@@ -1,13 +1,15 @@
 // Random acceleration (eq 26): every step each particle gets v += a R u dt with R
 // uniform in (-1, 1) and u a random unit vector; the total momentum the kicks add is
 // removed. The paper does not say how a is chosen. If no amplitude is given, it is
-// tuned during equilibration so that the mean T settles at the target (the energy
-// input scales as a^2 and the collisional loss as T^(3/2), hence a ~ T^(3/4)), and
-// held fixed while measuring.
+// tuned during equilibration from the energy balance of windows of tune_window steps
+// (the input scales as a^2, the collisional loss as T^(3/2)), with damped later
+// updates, and the geometric mean of the second half of the updates held fixed while
+// measuring.
 #pragma once
 
 #include <cstdint>
 #include <optional>
+#include <vector>
 
 #include "enskog/core/rng.hpp"
 #include "enskog/drive/driver.hpp"
@@ -27,10 +29,14 @@ class RandomAccelerationDriver final : public Driver {
   explicit RandomAccelerationDriver(const RandomAccelerationSettings& settings);
 
   void apply(System& system, double dt, double kinetic_energy) override;
-  void end_equilibration() override { tuning_ = false; }
+  void end_equilibration() override;
   [[nodiscard]] nlohmann::json describe() const override;
   [[nodiscard]] double amplitude() const { return amplitude_; }
 
+ private:
+  void tune(std::size_t n, double dt, double kinetic_energy);
+
+ public:
  private:
   RandomAccelerationSettings settings_;
   double amplitude_;
@@ -39,6 +45,9 @@ class RandomAccelerationDriver final : public Driver {
   double window_sum_ = 0.0;
   std::uint64_t window_steps_ = 0;
   std::uint64_t updates_ = 0;
+  std::vector<double> log_amplitudes_;  // after each tuning update
+  double window_input_ = 0.0;           // energy the kicks added in this window
+  double window_start_energy_ = 0.0;
 };
 
 }  // namespace enskog

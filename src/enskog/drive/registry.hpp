@@ -23,7 +23,7 @@ struct DriveSettings {
 // What a driver may need to know of the run besides its own settings.
 struct DriverContext {
   std::uint64_t seed = 0;
-  double initial_amplitude = 1.0;  // a first guess for tuned random acceleration
+  double initial_amplitude = 1.0;         // a first guess for tuned random acceleration
   std::uint64_t equilibration_steps = 0;  // driver actions during equilibration
   std::uint64_t min_tune_window = 500;    // fewest actions averaged per tuning update
 };
