@@ -242,7 +242,10 @@ void HardSphereEngine::for_each_center_near(std::uint32_t i, Visit visit) const 
         if (gxy + gap2(zi, iz, oz) >= list_radius2_) continue;
         double sz = 0.0;
         const int cz = wrap(iz + oz, sz);
-        scan_cell(static_cast<std::size_t>((cx * m + cy) * m + cz), sx, sy, sz);
+        const auto side = static_cast<std::size_t>(m);
+        scan_cell(
+            (static_cast<std::size_t>(cx) * side + static_cast<std::size_t>(cy)) * side + static_cast<std::size_t>(cz),
+            sx, sy, sz);
       }
     }
   }
