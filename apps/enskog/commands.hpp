@@ -10,5 +10,6 @@ namespace enskog::cli {
 using Action = std::function<int()>;
 
 Action add_run_command(CLI::App& app);
+Action add_theory_command(CLI::App& app);
 
 }  // namespace enskog::cli

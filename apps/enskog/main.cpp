@@ -12,14 +12,18 @@ int main(int argc, char** argv) {
   CLI::App app{"enskog: granular-gas particle simulations turned into kinetic-theory closures"};
   app.set_version_flag("--version", std::string(enskog::version) + " (" + enskog::git_version + ")");
   app.require_subcommand(1);
-  auto run = enskog::cli::add_run_command(app);
+  const std::vector<enskog::cli::Action> actions = {enskog::cli::add_run_command(app),
+                                                    enskog::cli::add_theory_command(app)};
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     return app.exit(e);
   }
   try {
-    return run();
+    for (const auto& action : actions) {
+      if (const int status = action(); status >= 0) return status;
+    }
+    return 1;
   } catch (const enskog::Error& e) {
     fmt::print(stderr, "enskog: error: {}\n", e.what());
     return 2;

@@ -9,6 +9,8 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "../test_support.hpp"
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -71,6 +73,40 @@ TEST(Cli, BadConfigExitsNonZeroNamingTheKeyAndWritesNothing) {
   EXPECT_NE(run("run /nonexistent.toml --out " + out.string(), &text), 0);
   EXPECT_NE(text.find("does not exist"), std::string::npos) << text;
   EXPECT_FALSE(fs::exists(out));
+}
+
+}  // namespace
+
+namespace {
+
+TEST(Cli, TheoryTabulatesTheReferenceG0) {
+  const fs::path out = fs::temp_directory_path() / ("enskog_cli_theory_" + std::to_string(::getpid()) + ".csv");
+  ASSERT_EQ(run("theory g0 --closure carnahan_starling --phi 0.05:0.5:0.05 --out " + out.string()), 0);
+  const enskog::testing::ReferenceTable reference("g0_contact.csv");
+  std::ifstream in(out);
+  std::string line;
+  std::getline(in, line);
+  EXPECT_EQ(line, "phi,g0,dg0_dphi");
+  std::size_t rows = 0;
+  while (std::getline(in, line)) {
+    std::stringstream s(line);
+    std::string phi;
+    std::string g0;
+    std::getline(s, phi, ',');
+    std::getline(s, g0, ',');
+    EXPECT_NEAR(std::stod(g0), reference.lookup("phi", std::stod(phi), "g_CS"), 1e-6) << line;
+    ++rows;
+  }
+  EXPECT_EQ(rows, 10U);
+  fs::remove(out);
+}
+
+TEST(Cli, TheoryRefusesAnUnknownClosureAndABadRange) {
+  std::string text;
+  EXPECT_EQ(run("theory g0 --closure percus_yevick --phi 0.3", &text), 2);
+  EXPECT_NE(text.find("closure"), std::string::npos) << text;
+  EXPECT_EQ(run("theory y --phi 0.5:0.1:0.1", &text), 2);
+  EXPECT_NE(text.find("--phi"), std::string::npos) << text;
 }
 
 }  // namespace
