@@ -3,6 +3,7 @@
 #include <map>
 
 #include "enskog/core/error.hpp"
+#include "enskog/core/names.hpp"
 
 namespace enskog {
 
@@ -18,11 +19,7 @@ const std::map<std::string, ModelRunner>& registry() {
 
 }  // namespace
 
-std::vector<std::string> registered_models() {
-  std::vector<std::string> names;
-  for (const auto& [name, runner] : registry()) names.push_back(name);
-  return names;
-}
+std::vector<std::string> registered_models() { return names_of(registry()); }
 
 ModelRunner model_runner(const std::string& name) {
   const auto it = registry().find(name);

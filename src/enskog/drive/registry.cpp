@@ -5,6 +5,7 @@
 #include <map>
 
 #include "enskog/core/error.hpp"
+#include "enskog/core/names.hpp"
 #include "enskog/drive/no_driver.hpp"
 #include "enskog/drive/random_acceleration_driver.hpp"
 #include "enskog/drive/rescale_driver.hpp"
@@ -38,19 +39,13 @@ const std::map<std::string, Factory>& registry() {
 
 }  // namespace
 
-std::vector<std::string> driver_names() {
-  std::vector<std::string> names;
-  for (const auto& [name, factory] : registry()) names.push_back(name);
-  return names;
-}
+std::vector<std::string> driver_names() { return names_of(registry()); }
 
 std::unique_ptr<Driver> make_driver(const DriveSettings& settings, const DriverContext& context) {
   const auto& r = registry();
   const auto it = r.find(settings.kind);
   if (it == r.end()) {
-    std::string allowed;
-    for (const auto& name : driver_names()) allowed += (allowed.empty() ? "" : ", ") + ("\"" + name + "\"");
-    throw Error("drive.kind", "\"" + settings.kind + "\"", "must be one of " + allowed);
+    throw Error("drive.kind", "\"" + settings.kind + "\"", "must be one of " + quoted_list(driver_names()));
   }
   return it->second(settings, context);
 }

@@ -6,6 +6,7 @@
 #include <random>
 
 #include "enskog/core/error.hpp"
+#include "enskog/core/names.hpp"
 #include "enskog/core/rng.hpp"
 #include "enskog/init/lubachevsky_stillinger.hpp"
 #include "enskog/init/random_packing.hpp"
@@ -31,11 +32,7 @@ const std::map<std::string, Placer>& registry() {
 
 }  // namespace
 
-std::vector<std::string> init_names() {
-  std::vector<std::string> names;
-  for (const auto& [name, placer] : registry()) names.push_back(name);
-  return names;
-}
+std::vector<std::string> init_names() { return names_of(registry()); }
 
 bool is_fcc_count(std::size_t n) {
   const auto c = static_cast<std::size_t>(std::llround(std::cbrt(static_cast<double>(n) / 4.0)));
@@ -48,11 +45,8 @@ System make_positions(const std::string& init, std::size_t n, double phi, double
   system.particles.resize(n);
   system.box = Box(box_length_for(n, phi, diameter));
   const auto it = registry().find(init);
-  if (it == registry().end()) {
-    std::string allowed;
-    for (const auto& name : init_names()) allowed += (allowed.empty() ? "\"" : ", \"") + name + "\"";
-    throw Error("system.init", "\"" + init + "\"", "must be one of " + allowed);
-  }
+  if (it == registry().end())
+    throw Error("system.init", "\"" + init + "\"", "must be one of " + quoted_list(init_names()));
   it->second(system, seed);
   return system;
 }

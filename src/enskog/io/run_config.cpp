@@ -7,6 +7,7 @@
 
 #include "enskog/contact/spring_dashpot.hpp"
 #include "enskog/core/error.hpp"
+#include "enskog/core/names.hpp"
 #include "enskog/core/system.hpp"
 #include "enskog/core/units.hpp"
 #include "enskog/init/initial_state.hpp"
@@ -163,12 +164,6 @@ void require(bool ok, const std::string& key, const std::string& value, const st
 template <class T>
 bool one_of(const std::string& v, const T& names) {
   return std::find(names.begin(), names.end(), v) != names.end();
-}
-
-std::string quoted_list(const std::vector<std::string>& names) {
-  std::string s;
-  for (const auto& n : names) s += (s.empty() ? "\"" : ", \"") + n + "\"";
-  return s;
 }
 
 // Keys that belong to one model only; giving one for the other model is an error.

@@ -8,6 +8,7 @@
 #include <map>
 
 #include "enskog/core/error.hpp"
+#include "enskog/core/names.hpp"
 
 namespace enskog::theory {
 
@@ -33,6 +34,14 @@ G0 cube_root_form(double phi, double phi_max, double k) {
   const double s = std::cbrt(phi / phi_max);
   const double d = 1.0 - s;
   return {k / d, k * s / (3.0 * phi * d * d)};
+}
+
+Closure cube_root_closure(const char* name, double default_phi_max, double k) {
+  return [=](double phi, const ClosureParameters& p) {
+    const double pm = phi_max_or(p, default_phi_max);
+    require_below(phi, pm, name);
+    return cube_root_form(phi, pm, k);
+  };
 }
 
 constexpr double hg_a = 8.0;
@@ -71,24 +80,9 @@ const std::map<std::string, Closure>& registry() {
                                    3.0 * exponent * phi * phi * num / (pm * pm * pm * std::pow(den, exponent + 1.0));
          return G0{value, derivative};
        }},
-      {"savage",
-       [](double phi, const ClosureParameters& p) {
-         const double pm = phi_max_or(p, 0.7405);
-         require_below(phi, pm, "savage");
-         return cube_root_form(phi, pm, 1.0);
-       }},
-      {"ding_gidaspow",
-       [](double phi, const ClosureParameters& p) {
-         const double pm = phi_max_or(p, 0.7405);
-         require_below(phi, pm, "ding_gidaspow");
-         return cube_root_form(phi, pm, 0.6);
-       }},
-      {"sinclair_jackson",
-       [](double phi, const ClosureParameters& p) {
-         const double pm = phi_max_or(p, 0.64);
-         require_below(phi, pm, "sinclair_jackson");
-         return cube_root_form(phi, pm, 1.0);
-       }},
+      {"savage", cube_root_closure("savage", 0.7405, 1.0)},
+      {"ding_gidaspow", cube_root_closure("ding_gidaspow", 0.7405, 0.6)},
+      {"sinclair_jackson", cube_root_closure("sinclair_jackson", 0.64, 1.0)},
       {"lun_savage",
        [](double phi, const ClosureParameters& p) {
          const double pm = phi_max_or(p, 0.64);
@@ -121,18 +115,12 @@ const std::map<std::string, Closure>& registry() {
 
 }  // namespace
 
-std::vector<std::string> closure_names() {
-  std::vector<std::string> names;
-  for (const auto& [name, closure] : registry()) names.push_back(name);
-  return names;
-}
+std::vector<std::string> closure_names() { return names_of(registry()); }
 
 G0 contact_value(const std::string& closure, double phi, const ClosureParameters& parameters) {
   const auto it = registry().find(closure);
   if (it == registry().end()) {
-    std::string allowed;
-    for (const auto& name : closure_names()) allowed += (allowed.empty() ? "\"" : ", \"") + name + "\"";
-    throw Error("closure", "\"" + closure + "\"", "must be one of " + allowed);
+    throw Error("closure", "\"" + closure + "\"", "must be one of " + quoted_list(closure_names()));
   }
   return it->second(phi, parameters);
 }
