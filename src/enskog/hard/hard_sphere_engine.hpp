@@ -10,11 +10,14 @@
 // event ("delayed states"). advance_to(t) leaves every particle at time t and copies the
 // state into the System, which the observers and drivers read and write.
 //
+// The neighbour-shell machinery (cells, lists, rebuilds) is in neighbor_shells.cpp.
+//
 // The engine keeps its own working copy in a layout that suits events (one cache line
 // per particle, since an event touches a few random particles whole), and the System
 // remains the owner of the state between calls.
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 #include <limits>
 #include <vector>
@@ -104,8 +107,15 @@ class HardSphereEngine {
   template <bool Growing>
   void predict_pack(std::uint32_t i);
   void collide_pair(std::uint32_t i, std::uint32_t j);
-  void move_to_now(Body& b) const;
-  [[nodiscard]] double min_image(double d) const;
+  // A delayed state brought to now (the flight is straight).
+  void move_to_now(Body& b) const {
+    const double dt = now_ - b.t;
+    b.x += b.vx * dt;
+    b.y += b.vy * dt;
+    b.z += b.vz * dt;
+    b.t = now_;
+  }
+  [[nodiscard]] double min_image(double d) const { return d - length_ * std::rint(d * inv_length_); }
   [[nodiscard]] std::uint32_t cell_of(double x, double y, double z) const;
   void insert_in_cell(std::uint32_t i);
   void remove_from_cell(std::uint32_t i);

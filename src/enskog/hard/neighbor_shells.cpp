@@ -1,0 +1,227 @@
+// The neighbour shells of the event-driven engine: the cell grid of shell centres, the
+// symmetric neighbour lists with O(1) pair removal, and a particle's list rebuild when
+// it leaves its shell (see hard_sphere_engine.hpp for the scheme).
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <type_traits>
+
+#include "enskog/core/error.hpp"
+#include "enskog/hard/hard_sphere_engine.hpp"
+#include "enskog/hard/simd.hpp"
+
+namespace enskog {
+
+std::uint32_t HardSphereEngine::cell_of(double x, double y, double z) const {
+  const auto coord = [&](double u) {
+    const int c = static_cast<int>(u / cell_size_);
+    return std::clamp(c, 0, cells_per_side_ - 1);
+  };
+  return static_cast<std::uint32_t>((coord(x) * cells_per_side_ + coord(y)) * cells_per_side_ + coord(z));
+}
+
+void HardSphereEngine::grow_cells() {
+  const std::uint32_t grown = cell_capacity_ + 8;
+  const std::size_t cells = cell_count_.size();
+  const auto regrow = [&](auto& v) {
+    std::remove_reference_t<decltype(v)> w(cells * grown);
+    for (std::size_t c = 0; c < cells; ++c) std::copy_n(&v[c * cell_capacity_], cell_count_[c], &w[c * grown]);
+    v = std::move(w);
+  };
+  regrow(cell_x_);
+  regrow(cell_y_);
+  regrow(cell_z_);
+  regrow(cell_index_);
+  cell_capacity_ = grown;
+}
+
+void HardSphereEngine::insert_in_cell(std::uint32_t i) {
+  const std::uint32_t cell = cell_of(cx_[i], cy_[i], cz_[i]);
+  if (cell_count_[cell] == cell_capacity_) grow_cells();
+  bodies_[i].cell = cell;
+  slot_[i] = cell_count_[cell]++;
+  const std::size_t at = std::size_t{cell} * cell_capacity_ + slot_[i];
+  cell_x_[at] = cx_[i];
+  cell_y_[at] = cy_[i];
+  cell_z_[at] = cz_[i];
+  cell_index_[at] = i;
+}
+
+void HardSphereEngine::remove_from_cell(std::uint32_t i) {
+  const std::uint32_t cell = bodies_[i].cell;
+  const std::size_t base = std::size_t{cell} * cell_capacity_;
+  const std::size_t last = base + --cell_count_[cell];
+  const std::size_t at = base + slot_[i];
+  cell_x_[at] = cell_x_[last];
+  cell_y_[at] = cell_y_[last];
+  cell_z_[at] = cell_z_[last];
+  cell_index_[at] = cell_index_[last];
+  slot_[cell_index_[at]] = slot_[i];
+}
+
+// Calls visit(j, r2) for every centre j != i within the list radius of c_i, scanning the
+// stencil of cells around i's cell a pack of centres at a time.
+template <class Visit>
+void HardSphereEngine::for_each_center_near(std::uint32_t i, Visit visit) const {
+  using namespace simd;
+  const double xi = cx_[i], yi = cy_[i], zi = cz_[i];
+  const Pack radius2 = set1(list_radius2_);
+  const auto scan_cell = [&](std::size_t c, double sx, double sy, double sz) {
+    const std::size_t base = c * cell_capacity_;
+    const std::uint32_t count = cell_count_[c];
+    const Pack bx = set1(sx - xi), by = set1(sy - yi), bz = set1(sz - zi);
+    for (std::uint32_t k = 0; k < count; k += width) {
+      const Pack dx = add(load(&cell_x_[base + k]), bx);
+      const Pack dy = add(load(&cell_y_[base + k]), by);
+      const Pack dz = add(load(&cell_z_[base + k]), bz);
+      const Pack r2 = add(add(mul(dx, dx), mul(dy, dy)), mul(dz, dz));
+      unsigned hits = bits(less(r2, radius2));
+      if (count - k < static_cast<std::uint32_t>(width)) hits &= (1U << (count - k)) - 1U;
+      while (hits != 0) {
+        const int lane = __builtin_ctz(hits);
+        hits &= hits - 1U;
+        const std::uint32_t j = cell_index_[base + k + static_cast<std::uint32_t>(lane)];
+        if (j != i) visit(j);
+      }
+    }
+  };
+  if (cells_per_side_ == 1) {
+    // A small box: every centre, by minimum image.
+    for (std::uint32_t k = 0; k < cell_count_[0]; ++k) {
+      const std::uint32_t j = cell_index_[k];
+      const double dx = min_image(cell_x_[k] - xi), dy = min_image(cell_y_[k] - yi), dz = min_image(cell_z_[k] - zi);
+      if (j != i && dx * dx + dy * dy + dz * dz < list_radius2_) visit(j);
+    }
+    return;
+  }
+  const int m = cells_per_side_;
+  const auto cell = static_cast<int>(bodies_[i].cell);
+  const int ix = cell / (m * m), iy = (cell / m) % m, iz = cell % m;
+  // A neighbouring cell index and the shift that brings its centres next to i.
+  const auto wrap = [&](int c, double& shift) {
+    shift = c < 0 ? -length_ : (c >= m ? length_ : 0.0);
+    return c < 0 ? c + m : (c >= m ? c - m : c);
+  };
+  // Squared distance from c_i to the slab of cells at offset o along one axis (0 for
+  // its own slab): stencil cells farther than the list radius are skipped.
+  const auto gap2 = [&](double u, int c, int o) {
+    const double g = o < 0 ? u - c * cell_size_ : (o > 0 ? (c + 1) * cell_size_ - u : 0.0);
+    return o == 0 ? 0.0 : g * g;
+  };
+  for (int ox = -reach_; ox <= reach_; ++ox) {
+    const double gx = gap2(xi, ix, ox);
+    if (gx >= list_radius2_) continue;
+    double sx = 0.0;
+    const int cx = wrap(ix + ox, sx);
+    for (int oy = -reach_; oy <= reach_; ++oy) {
+      const double gxy = gx + gap2(yi, iy, oy);
+      if (gxy >= list_radius2_) continue;
+      double sy = 0.0;
+      const int cy = wrap(iy + oy, sy);
+      for (int oz = -reach_; oz <= reach_; ++oz) {
+        if (gxy + gap2(zi, iz, oz) >= list_radius2_) continue;
+        double sz = 0.0;
+        const int cz = wrap(iz + oz, sz);
+        const auto side = static_cast<std::size_t>(m);
+        scan_cell(
+            (static_cast<std::size_t>(cx) * side + static_cast<std::size_t>(cy)) * side + static_cast<std::size_t>(cz),
+            sx, sy, sz);
+      }
+    }
+  }
+}
+
+void HardSphereEngine::grow_lists() {
+  const std::uint32_t grown = capacity_ + 8;
+  if (grown > 65535) throw Error("hard-sphere engine: more than 65535 neighbours in one list (run.skin too large?)");
+  const auto regrow = [&](auto& v) {
+    std::remove_reference_t<decltype(v)> w(n_ * grown, 0);
+    for (std::size_t i = 0; i < n_; ++i) std::copy_n(&v[i * capacity_], neighbor_count_[i], &w[i * grown]);
+    v = std::move(w);
+  };
+  regrow(neighbors_);
+  regrow(reverse_);
+  capacity_ = grown;
+}
+
+// Lists are symmetric, and each entry knows where its mirror sits in the other list,
+// so that a pair is removed in O(1).
+void HardSphereEngine::add_pair(std::uint32_t i, std::uint32_t j) {
+  if (std::max(neighbor_count_[i], neighbor_count_[j]) + simd::width >= capacity_) grow_lists();
+  const std::uint32_t a = neighbor_count_[i]++;
+  const std::uint32_t b = neighbor_count_[j]++;
+  neighbors_[std::size_t{i} * capacity_ + a] = j;
+  reverse_[std::size_t{i} * capacity_ + a] = static_cast<std::uint16_t>(b);
+  neighbors_[std::size_t{j} * capacity_ + b] = i;
+  reverse_[std::size_t{j} * capacity_ + b] = static_cast<std::uint16_t>(a);
+}
+
+void HardSphereEngine::remove_all_pairs(std::uint32_t i) {
+  const std::size_t base_i = std::size_t{i} * capacity_;
+  for (std::uint32_t a = 0; a < neighbor_count_[i]; ++a) {
+    const std::uint32_t j = neighbors_[base_i + a];
+    const std::size_t base_j = std::size_t{j} * capacity_;
+    const std::uint32_t b = reverse_[base_i + a];
+    const std::uint32_t last = --neighbor_count_[j];
+    if (b != last) {
+      // Move j's last entry (pointing at m, mirrored at m's slot c) into the hole.
+      const std::uint32_t m = neighbors_[base_j + last];
+      const std::uint32_t c = reverse_[base_j + last];
+      neighbors_[base_j + b] = m;
+      reverse_[base_j + b] = static_cast<std::uint16_t>(c);
+      reverse_[std::size_t{m} * capacity_ + c] = static_cast<std::uint16_t>(b);
+    }
+  }
+  neighbor_count_[i] = 0;
+}
+
+void HardSphereEngine::build_all_lists() {
+  const std::size_t n = n_;
+  for (std::uint32_t i = 0; i < n; ++i) {
+    Body& b = bodies_[i];
+    b.x -= length_ * std::floor(b.x * inv_length_);
+    b.y -= length_ * std::floor(b.y * inv_length_);
+    b.z -= length_ * std::floor(b.z * inv_length_);
+    cx_[i] = b.x;
+    cy_[i] = b.y;
+    cz_[i] = b.z;
+    insert_in_cell(i);
+  }
+  // Each pair once (j > i). Overlaps are refused here, where the state enters.
+  for (std::uint32_t i = 0; i < n; ++i) {
+    for_each_center_near(i, [&](std::uint32_t j) {
+      if (j < i) return;
+      const double dx = min_image(cx_[j] - cx_[i]), dy = min_image(cy_[j] - cy_[i]), dz = min_image(cz_[j] - cz_[i]);
+      const double r2 = dx * dx + dy * dy + dz * dz;
+      if (r2 < diameter0_ * diameter0_ * (1.0 - 1e-12)) {
+        throw Error(fmt::format("hard spheres {} and {} overlap in the initial state (distance {:.9g} < d = {})",
+                                system_.particles.id[i], system_.particles.id[j], std::sqrt(r2), system_.diameter));
+      }
+      add_pair(i, j);
+    });
+  }
+}
+
+void HardSphereEngine::rebuild_list(std::uint32_t i) {
+  Body& b = bodies_[i];
+  move_to_now(b);
+  // Fold into the box; the particle is at most skin/2 outside it.
+  for (double* u : {&b.x, &b.y, &b.z}) {
+    if (*u < 0.0) {
+      *u += length_;
+    } else if (*u >= length_) {
+      *u -= length_;
+    }
+  }
+  remove_all_pairs(i);
+  remove_from_cell(i);
+  cx_[i] = b.x;
+  cy_[i] = b.y;
+  cz_[i] = b.z;
+  insert_in_cell(i);
+  for_each_center_near(i, [&](std::uint32_t j) { add_pair(i, j); });
+  ++rebuilds_;
+}
+
+}  // namespace enskog
