@@ -38,7 +38,6 @@ int main(int argc, char** argv) {
   engine.advance_to(t + span);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   const auto done = static_cast<double>(engine.collisions() - c0);
-  (void)r0;
   fmt::print("{} {} {} {:.0f} {:.3f} {:.4g} {:.2f} {:.3f} {:.3f}\n", n, phi, settings.skin, done, wall, done / wall,
              engine.mean_neighbors(), static_cast<double>(engine.list_rebuilds() - r0) / done,
              static_cast<double>(engine.stale_events()) / static_cast<double>(engine.collisions()));

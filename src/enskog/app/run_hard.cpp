@@ -75,7 +75,6 @@ void run_hard_model(RunContext& ctx) {
   };
 
   Progress progress(ctx.options.progress, total_samples);
-  std::chrono::steady_clock::time_point measure_start = std::chrono::steady_clock::now();
   // Samples at start + k * every within each phase, and at its end.
   const auto run_phase = [&](double start, double end, bool measuring) {
     for (std::uint64_t k = 1;; ++k) {
@@ -96,7 +95,7 @@ void run_hard_model(RunContext& ctx) {
   engine.reset_sums();
   const std::uint64_t collisions_before = engine.collisions();
   const std::uint64_t rebuilds_before = engine.list_rebuilds();
-  measure_start = std::chrono::steady_clock::now();
+  const auto measure_start = std::chrono::steady_clock::now();
   run_phase(t_eq, t_end, true);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - measure_start).count();
   progress.finish();

@@ -14,7 +14,7 @@ RandomAccelerationDriver::RandomAccelerationDriver(const RandomAccelerationSetti
 
 void RandomAccelerationDriver::apply(System& system, double dt, double kinetic_energy) {
   const std::size_t n = system.size();
-  if (tuning_) tune(n, dt, kinetic_energy);
+  if (tuning_) tune(n, kinetic_energy);
   auto& p = system.particles;
   const double kick = amplitude_ * dt;
   Vec3 added;
@@ -46,11 +46,11 @@ void RandomAccelerationDriver::apply(System& system, double dt, double kinetic_e
 // rate ~ sqrt(T), loss per collision ~ T), the input as a^2; the new a makes the input
 // equal the loss expected at the target T. Unlike steering by T alone this needs no
 // steady state within a window.
-void RandomAccelerationDriver::tune(std::size_t n, double dt, double kinetic_energy) {
+void RandomAccelerationDriver::tune(std::size_t n, double kinetic_energy) {
+  const double t_now = 2.0 * kinetic_energy / (3.0 * static_cast<double>(n));
   if (window_steps_ == 0) window_start_energy_ = kinetic_energy;
-  window_sum_ += 2.0 * kinetic_energy / (3.0 * static_cast<double>(n));
+  window_sum_ += t_now;
   if (++window_steps_ <= settings_.tune_window) return;
-  const double span = static_cast<double>(window_steps_ - 1) * dt;
   const double mean_t = window_sum_ / static_cast<double>(window_steps_);
   const double loss = window_input_ - (kinetic_energy - window_start_energy_);
   // Early updates may move far; later ones are damped (gain 1/sqrt(k - 3)), so that the
@@ -58,20 +58,18 @@ void RandomAccelerationDriver::tune(std::size_t n, double dt, double kinetic_ene
   const double max_step = updates_ < 5 ? 2.0 : 1.2;
   const double gain = updates_ < 5 ? 1.0 : 1.0 / std::sqrt(static_cast<double>(updates_ - 3));
   double factor = max_step;
-  if (loss > 0.0 && window_input_ > 0.0 && mean_t > 0.0 && span > 0.0) {
+  if (loss > 0.0 && window_input_ > 0.0 && mean_t > 0.0) {
     const double loss_at_target = loss * std::pow(settings_.temperature / mean_t, 1.5);
     factor = std::pow(loss_at_target / window_input_, 0.5 * gain);
   }
   amplitude_ *= std::clamp(factor, 1.0 / max_step, max_step);
   log_amplitudes_.push_back(std::log(amplitude_));
   ++updates_;
-  window_sum_ = 0.0;
-  window_steps_ = 0;
-  window_input_ = 0.0;
-  // This call starts the next window.
+  // This call also starts the next window.
   window_start_energy_ = kinetic_energy;
-  window_sum_ += 2.0 * kinetic_energy / (3.0 * static_cast<double>(n));
+  window_sum_ = t_now;
   window_steps_ = 1;
+  window_input_ = 0.0;
 }
 
 void RandomAccelerationDriver::end_equilibration() {

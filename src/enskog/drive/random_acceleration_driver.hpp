@@ -34,7 +34,7 @@ class RandomAccelerationDriver final : public Driver {
   [[nodiscard]] double amplitude() const { return amplitude_; }
 
  private:
-  void tune(std::size_t n, double dt, double kinetic_energy);
+  void tune(std::size_t n, double kinetic_energy);
 
  public:
  private:

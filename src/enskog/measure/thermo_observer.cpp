@@ -17,7 +17,6 @@ ThermoRow thermo_row(const Sample& s) {
     // y = W / (3 N int T dt) with T = 2 E_k / (3 N): y = W / (2 int E_k dt).
     const double integral = s.collisions->kinetic_time_integral;
     row.y = integral > 0.0 ? s.collisions->virial / (2.0 * integral) : 0.0;
-    row.y_contact = row.y;
     row.collisions = static_cast<double>(s.collisions->collisions);
     const double n = static_cast<double>(s.system->size());
     row.temperature_mean =
