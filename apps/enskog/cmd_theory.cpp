@@ -1,16 +1,19 @@
 // `enskog theory QUANTITY --closure NAME --phi FROM:TO:STEP [--e E] [--phi-max P]
-//  [--mfix-ma-ahmadi] [--out FILE]`: a CSV table of a kinetic-theory quantity.
+//  [--mfix-ma-ahmadi] [--temperature T] [--diameter D] [--mass M] [--out FILE]`: a CSV
+//  table of a kinetic-theory quantity.
 #include <fmt/format.h>
 
 #include <cmath>
 #include <cstdio>
 #include <memory>
 #include <sstream>
+#include <utility>
 
 #include "commands.hpp"
 #include "enskog/core/error.hpp"
 #include "enskog/io/atomic_file.hpp"
 #include "enskog/theory/radial_distribution.hpp"
+#include "enskog/theory/transport.hpp"
 
 namespace enskog::cli {
 
@@ -23,6 +26,10 @@ struct TheoryArgs {
   double restitution = 1.0;
   double phi_max = 0.0;
   bool mfix = false;
+  // The paper's reduced units: d = 2, m = 4 pi / 3 = 4.18879, k_B = 1.
+  double temperature = 1.0;
+  double diameter = theory::paper_diameter;
+  double mass = theory::paper_mass;
   std::string out;
 };
 
@@ -56,9 +63,10 @@ Action add_theory_command(CLI::App& app) {
   auto* cmd = app.add_subcommand("theory", "Tabulate a kinetic-theory quantity against phi (CSV)");
   cmd->add_option("quantity", args->quantity,
                   "g0 (contact value and dg0/dphi), y (= 2 (1 + e) phi g0, eqs 7-8 and 30), "
-                  "y_carnahan_starling (eq 29), y_hansen_goos (the accurate hard-sphere EOS)")
+                  "y_carnahan_starling (eq 29), y_hansen_goos (the accurate hard-sphere EOS), "
+                  "viscosity (eqs 1, 5, 9 and exact Enskog), conductivity (eqs 1, 6, 10 and exact Enskog)")
       ->required()
-      ->check(CLI::IsMember({"g0", "y", "y_carnahan_starling", "y_hansen_goos"}));
+      ->check(CLI::IsMember({"g0", "y", "y_carnahan_starling", "y_hansen_goos", "viscosity", "conductivity"}));
   cmd->add_option(
          "--closure", args->closure,
          "g0 closure: " +
@@ -69,14 +77,25 @@ Action add_theory_command(CLI::App& app) {
              }())
       ->capture_default_str();
   cmd->add_option("--phi", args->phi, "packing fractions: FROM:TO:STEP or one value")->capture_default_str();
-  cmd->add_option("--e", args->restitution, "restitution coefficient for y")->capture_default_str();
+  cmd->add_option("--e", args->restitution, "restitution coefficient for y and the inelastic transport (eqs 9-10)")
+      ->capture_default_str();
   cmd->add_option("--phi-max", args->phi_max, "phi_max of the closure (default: the closure's own)");
   cmd->add_flag("--mfix-ma-ahmadi", args->mfix, "Ma-Ahmadi with the 4.5094 coefficient MFiX codes (paper: 4.5904)");
+  cmd->add_option("--temperature", args->temperature, "granular temperature T for the transport coefficients")
+      ->capture_default_str();
+  cmd->add_option("--diameter", args->diameter, "particle diameter d (paper's reduced units: 2)")
+      ->capture_default_str();
+  cmd->add_option("--mass", args->mass, "particle mass m (paper's reduced units: 4 pi / 3)")->capture_default_str();
   cmd->add_option("--out", args->out, "write the CSV here instead of standard output");
   return [cmd, args]() -> int {
     if (!cmd->parsed()) return -1;
     if (!(args->restitution > 0.0 && args->restitution <= 1.0)) {
       throw Error("--e", fmt::format("{}", args->restitution), "must be in (0, 1]");
+    }
+    for (const auto& [key, value] : {std::pair<const char*, double>{"--temperature", args->temperature},
+                                     {"--diameter", args->diameter},
+                                     {"--mass", args->mass}}) {
+      if (!(value > 0.0 && std::isfinite(value))) throw Error(key, fmt::format("{}", value), "must be > 0 and finite");
     }
     theory::ClosureParameters p;
     p.phi_max = args->phi_max;
@@ -95,6 +114,29 @@ Action add_theory_command(CLI::App& app) {
         const double g = theory::contact_value(args->closure, phi, p).value;
         csv += fmt::format("{:.6f},{},{:.10g},{:.10g}\n", phi, args->restitution, g,
                            theory::inelastic_y(phi, g, args->restitution));
+      }
+    } else if (args->quantity == "viscosity" || args->quantity == "conductivity") {
+      // Dilute value (eq 1), the paper's Enskog form (eq 5 or 6), the inelastic one (eq 9
+      // or 10) at --e, and the exact first-Sonine Enskog ratio to the dilute value.
+      const bool viscosity = args->quantity == "viscosity";
+      const double d = args->diameter;
+      const double m = args->mass;
+      const double t = args->temperature;
+      csv = viscosity ? "phi,e,g0,mu0,mu1_eq5,mu2_eq9,eta_over_eta0_enskog\n"
+                      : "phi,e,g0,lambda0,lambda1_eq6,lambda2_eq10,lambda_over_lambda0_enskog\n";
+      for (const double phi : phis) {
+        const double g = theory::contact_value(args->closure, phi, p).value;
+        const double e = args->restitution;
+        if (viscosity) {
+          csv += fmt::format("{:.6f},{},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g}\n", phi, e, g,
+                             theory::dilute_viscosity(d, m, t), theory::enskog_viscosity_paper(phi, g, d, m, t),
+                             theory::inelastic_viscosity(phi, g, e, d, m, t), theory::enskog_viscosity_ratio(phi, g));
+        } else {
+          csv += fmt::format("{:.6f},{},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g}\n", phi, e, g,
+                             theory::dilute_conductivity(d, m, t), theory::enskog_conductivity_paper(phi, g, d, m, t),
+                             theory::inelastic_conductivity(phi, g, e, d, m, t),
+                             theory::enskog_conductivity_ratio(phi, g));
+        }
       }
     } else {
       const bool cs = args->quantity == "y_carnahan_starling";

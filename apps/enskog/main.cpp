@@ -13,7 +13,8 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", std::string(enskog::version) + " (" + enskog::git_version + ")");
   app.require_subcommand(1);
   const std::vector<enskog::cli::Action> actions = {enskog::cli::add_run_command(app),
-                                                    enskog::cli::add_theory_command(app)};
+                                                    enskog::cli::add_theory_command(app),
+                                                    enskog::cli::add_sweep_command(app)};
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

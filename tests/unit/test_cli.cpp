@@ -3,11 +3,13 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
+#include <vector>
 
 #include "../test_support.hpp"
 
@@ -99,6 +101,67 @@ TEST(Cli, TheoryTabulatesTheReferenceG0) {
   }
   EXPECT_EQ(rows, 10U);
   fs::remove(out);
+}
+
+// Reads a CSV written by `enskog theory`: header, then rows of numbers.
+std::vector<std::vector<double>> read_theory_csv(const fs::path& file, std::string* header) {
+  std::ifstream in(file);
+  std::getline(in, *header);
+  std::vector<std::vector<double>> rows;
+  for (std::string line; std::getline(in, line);) {
+    std::stringstream s(line);
+    rows.emplace_back();
+    for (std::string cell; std::getline(s, cell, ',');) rows.back().push_back(std::stod(cell));
+  }
+  return rows;
+}
+
+TEST(Cli, TheoryTabulatesTheTransportCoefficients) {
+  const fs::path out = fs::temp_directory_path() / ("enskog_cli_transport_" + std::to_string(::getpid()) + ".csv");
+  const enskog::testing::ReferenceTable reference("enskog_transport.csv");
+  const double pi = 3.14159265358979323846;
+  // Viscosity in the paper's default units (d = 2, m = 4 pi / 3, T = 1).
+  ASSERT_EQ(run("theory viscosity --closure hansen_goos --phi 0.05:0.45:0.05 --e 0.9 --out " + out.string()), 0);
+  std::string header;
+  auto rows = read_theory_csv(out, &header);
+  EXPECT_EQ(header, "phi,e,g0,mu0,mu1_eq5,mu2_eq9,eta_over_eta0_enskog");
+  ASSERT_EQ(rows.size(), 9U);
+  for (const auto& r : rows) {
+    ASSERT_EQ(r.size(), 7U);
+    EXPECT_EQ(r[1], 0.9);
+    // eq 1: mu0 = 5/(16 d^2) sqrt(m T / pi) with m = 4 pi / 3: 5/64 sqrt(4/3).
+    EXPECT_NEAR(r[3], 5.0 / 64.0 * std::sqrt(4.0 / 3.0), 1e-9);
+    // eq 5 from the g0 and mu0 columns (y1 = 4 phi g0); eq 9 with y2 = 3.8 phi g0.
+    const double y1 = 4.0 * r[0] * r[2];
+    const double y2 = 3.8 * r[0] * r[2];
+    EXPECT_NEAR(r[4], 4.0 * r[0] * r[3] * (1.0 / y1 + 0.8 + 0.7614 * y1), 1e-8 * r[4]);
+    EXPECT_NEAR(r[5], 4.0640 * r[0] * r[3] * (1.0 / y2 + 0.8 + 0.761 * y2), 1e-8 * r[5]);
+    const double eta = reference.lookup("phi", r[0], "eta_over_eta0");
+    EXPECT_NEAR(r[6], eta, 1e-6 * eta) << r[0];
+  }
+  // Conductivity with every unit option set.
+  ASSERT_EQ(run("theory conductivity --closure hansen_goos --phi 0.05:0.45:0.05 --temperature 2 --diameter 1 "
+                "--mass 1 --out " +
+                out.string()),
+            0);
+  rows = read_theory_csv(out, &header);
+  EXPECT_EQ(header, "phi,e,g0,lambda0,lambda1_eq6,lambda2_eq10,lambda_over_lambda0_enskog");
+  ASSERT_EQ(rows.size(), 9U);
+  for (const auto& r : rows) {
+    ASSERT_EQ(r.size(), 7U);
+    EXPECT_NEAR(r[3], 75.0 / 64.0 * std::sqrt(2.0 / pi), 1e-9);  // eq 1 at d = m = 1, T = 2
+    const double y = 4.0 * r[0] * r[2];                          // e = 1 (default): y2 = y1
+    EXPECT_NEAR(r[4], 4.0 * r[0] * r[3] * (1.0 / y + 1.2 + 0.7574 * y), 1e-8 * r[4]);
+    EXPECT_NEAR(r[5], 4.1005 * r[0] * r[3] * (1.0 / y + 1.2 + 0.748 * y), 1e-8 * r[5]);
+    const double lambda = reference.lookup("phi", r[0], "lambda_over_lambda0");
+    EXPECT_NEAR(r[6], lambda, 1e-6 * lambda) << r[0];
+  }
+  fs::remove(out);
+  std::string text;
+  EXPECT_EQ(run("theory viscosity --phi 0.3 --temperature 0", &text), 2);
+  EXPECT_NE(text.find("--temperature"), std::string::npos) << text;
+  EXPECT_EQ(run("theory conductivity --phi 0.3 --mass=-1", &text), 2);
+  EXPECT_NE(text.find("--mass"), std::string::npos) << text;
 }
 
 TEST(Cli, TheoryRefusesAnUnknownClosureAndABadRange) {

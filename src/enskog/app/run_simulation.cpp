@@ -22,15 +22,11 @@
 
 namespace enskog {
 
-namespace {
-
 nlohmann::json toml_to_json(const toml::table& table) {
   std::ostringstream s;
   s << toml::json_formatter{table};
   return nlohmann::json::parse(s.str());
 }
-
-}  // namespace
 
 double random_acceleration_guess(const RunConfig& c, const System& s, double interval) {
   const double phi = c.system.phi;
@@ -64,6 +60,12 @@ void prepare_output_directory(const std::filesystem::path& dir, bool force) {
   if (::access(dir.c_str(), W_OK) != 0) throw Error("output directory '" + dir.string() + "' is not writable");
 }
 
+std::string resolved_config_text(const RunConfig& config) {
+  std::ostringstream s;
+  s << "# resolved configuration of this run (every key, defaults filled in)\n" << config.to_toml() << "\n";
+  return s.str();
+}
+
 nlohmann::json run_simulation(const RunConfig& config, const RunOptions& options) {
   const ModelRunner run_model = model_runner(config.system.model);
   prepare_output_directory(options.out_dir, options.force);
@@ -73,11 +75,7 @@ nlohmann::json run_simulation(const RunConfig& config, const RunOptions& options
                                  config.system.phi, units::diameter, seed);
   assign_maxwell_velocities(system, config.drive.temperature, seed);
 
-  write_file_atomically(options.out_dir / "config.toml", [&] {
-    std::ostringstream s;
-    s << "# resolved configuration of this run (every key, defaults filled in)\n" << config.to_toml() << "\n";
-    return s.str();
-  }());
+  write_file_atomically(options.out_dir / "config.toml", resolved_config_text(config));
 
   auto thermo = std::make_unique<ThermoObserver>(options.out_dir / "timeseries.csv", config.hard());
   ThermoObserver& thermo_ref = *thermo;

@@ -5,6 +5,7 @@
 
 #include <filesystem>
 #include <nlohmann/json.hpp>
+#include <string>
 
 #include "enskog/contact/normal_contact_law.hpp"
 #include "enskog/io/run_config.hpp"
@@ -19,6 +20,12 @@ struct RunOptions {
 
 // Returns the summary that was written to out_dir/summary.json.
 nlohmann::json run_simulation(const RunConfig& config, const RunOptions& options);
+
+// A TOML table as JSON (the summary's "parameters").
+nlohmann::json toml_to_json(const toml::table& table);
+
+// The config.toml a run writes: every setting, defaults filled in.
+std::string resolved_config_text(const RunConfig& config);
 
 // The contact law of the settings for spheres of the given mass and diameter.
 NormalContactLaw make_contact_law(const ContactSettings& contact, double mass, double diameter);
