@@ -12,5 +12,6 @@ using Action = std::function<int()>;
 Action add_run_command(CLI::App& app);
 Action add_theory_command(CLI::App& app);
 Action add_sweep_command(CLI::App& app);
+Action add_reproduce_command(CLI::App& app, int argc, char** argv);
 
 }  // namespace enskog::cli

@@ -14,7 +14,8 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   const std::vector<enskog::cli::Action> actions = {enskog::cli::add_run_command(app),
                                                     enskog::cli::add_theory_command(app),
-                                                    enskog::cli::add_sweep_command(app)};
+                                                    enskog::cli::add_sweep_command(app),
+                                                    enskog::cli::add_reproduce_command(app, argc, argv)};
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

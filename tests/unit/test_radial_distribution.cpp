@@ -12,6 +12,7 @@
 #include "../test_support.hpp"
 #include "enskog/core/error.hpp"
 #include "enskog/theory/radial_distribution.hpp"
+#include "enskog/theory/solid_eos.hpp"
 
 namespace enskog::theory {
 namespace {
@@ -120,3 +121,12 @@ TEST(RadialDistribution, BadInputIsRefused) {
 
 }  // namespace
 }  // namespace enskog::theory
+
+TEST(SolidEquationOfState, SpeedyFccMatchesTheReferenceTable) {
+  const enskog::testing::ReferenceTable table("eos_solid_speedy.csv");
+  const auto& phi = table.column("phi");
+  ASSERT_GT(phi.size(), 5U);
+  for (std::size_t k = 0; k < phi.size(); ++k) {
+    EXPECT_NEAR(enskog::theory::speedy_fcc_z(phi[k]), table.column("Z_Speedy_FCC")[k], 1e-5) << phi[k];
+  }
+}

@@ -123,14 +123,22 @@ std::string sweep_key(const std::string& name) {
 
 SweepSpec make_sweep(const std::string& name, const toml::table& base,
                      const std::vector<std::vector<std::pair<std::string, std::string>>>& points, int parallel) {
+  std::vector<NamedPoint> named;
+  named.reserve(points.size());
+  for (const auto& values : points) named.push_back({point_name(values), values});
+  return make_sweep(name, base, named, parallel);
+}
+
+SweepSpec make_sweep(const std::string& name, const toml::table& base, const std::vector<NamedPoint>& points,
+                     int parallel) {
   if (parallel < 0) throw Error("sweep.parallel", std::to_string(parallel), "must be >= 0 (0: one point per core)");
   SweepSpec spec;
   spec.name = name;
   spec.parallel = parallel;
   std::set<std::string> names;
-  for (const auto& values : points) {
+  for (const auto& [given_name, values] : points) {
     SweepPoint point;
-    point.name = point_name(values);
+    point.name = given_name;
     point.values = values;
     if (!names.insert(point.name).second) throw Error("sweep '" + name + "': point '" + point.name + "' appears twice");
     std::vector<std::string> overrides;

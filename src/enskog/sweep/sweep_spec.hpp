@@ -45,4 +45,12 @@ SweepSpec parse_sweep(const toml::table& table, const std::filesystem::path& bas
 SweepSpec make_sweep(const std::string& name, const toml::table& base,
                      const std::vector<std::vector<std::pair<std::string, std::string>>>& points, int parallel = 0);
 
+// The same with a name per point (it may contain '/', which makes a subdirectory).
+struct NamedPoint {
+  std::string name;
+  std::vector<std::pair<std::string, std::string>> values;
+};
+SweepSpec make_sweep(const std::string& name, const toml::table& base, const std::vector<NamedPoint>& points,
+                     int parallel = 0);
+
 }  // namespace enskog
