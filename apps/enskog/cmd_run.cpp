@@ -1,11 +1,16 @@
 // `enskog run CONFIG.toml [--set key=value ...] [--out DIR] [--force]`
+// `enskog run [CONFIG.toml] --resume DIR`: continue DIR's run from its checkpoint
 #include <fmt/format.h>
 #include <unistd.h>
 
+#include <cstdio>
 #include <memory>
 
 #include "commands.hpp"
+#include "enskog/app/interrupt.hpp"
+#include "enskog/app/run_checkpoint.hpp"
 #include "enskog/app/run_simulation.hpp"
+#include "enskog/core/error.hpp"
 #include "enskog/io/run_config.hpp"
 
 namespace enskog::cli {
@@ -16,6 +21,7 @@ struct RunArgs {
   std::string config;
   std::vector<std::string> overrides;
   std::string out;
+  std::string resume;
   bool force = false;
   bool quiet = false;
 };
@@ -25,20 +31,49 @@ struct RunArgs {
 Action add_run_command(CLI::App& app) {
   auto args = std::make_shared<RunArgs>();
   auto* cmd = app.add_subcommand("run", "Run one simulation (soft or hard spheres) from a TOML config");
-  cmd->add_option("config", args->config, "Config file (TOML), see examples/")->required();
+  cmd->add_option("config", args->config, "Config file (TOML), see examples/; with --resume optional");
   cmd->add_option("--set", args->overrides, "Override a key: --set system.phi=0.3 (repeatable)");
   cmd->add_option("--out", args->out, "Output directory (default: out/<config name>)");
   cmd->add_flag("--force", args->force, "Write into a non-empty output directory");
+  cmd->add_option("--resume", args->resume,
+                  "Continue the run in DIR from its checkpoint (its config, or CONFIG which must match)");
   cmd->add_flag("--quiet", args->quiet, "No progress line");
   return [cmd, args]() -> int {
     if (!cmd->parsed()) return -1;
-    const RunConfig config = load_run_config(args->config, args->overrides);
+    const bool resuming = !args->resume.empty();
+    if (!resuming && args->config.empty()) throw Error("enskog run needs a config file (or --resume DIR)");
+    if (resuming && args->force) throw Error("--force does not apply to --resume (the directory is continued)");
+    if (resuming && !args->out.empty() && std::filesystem::path(args->out) != std::filesystem::path(args->resume)) {
+      throw Error("--out '" + args->out + "' differs from --resume '" + args->resume + "' (a run resumes in place)");
+    }
+    if (resuming && args->config.empty() && !args->overrides.empty()) {
+      throw Error("--set with --resume needs the config file as well (and must match the checkpoint)");
+    }
+    // Resuming without CONFIG: the directory's config.toml (else the checkpoint's own);
+    // either way it must match the checkpoint's.
+    const auto dir_config = std::filesystem::path(args->resume) / "config.toml";
+    const RunConfig config = !resuming || !args->config.empty()    ? load_run_config(args->config, args->overrides)
+                             : std::filesystem::exists(dir_config) ? load_run_config(dir_config)
+                                                                   : checkpoint_config(args->resume);
     RunOptions options;
-    options.out_dir = args->out.empty() ? std::filesystem::path("out") / std::filesystem::path(args->config).stem()
-                                        : std::filesystem::path(args->out);
+    if (resuming) {
+      options.out_dir = args->resume;
+    } else {
+      options.out_dir = args->out.empty() ? std::filesystem::path("out") / std::filesystem::path(args->config).stem()
+                                          : std::filesystem::path(args->out);
+    }
     options.force = args->force;
+    options.resume = resuming;
     options.progress = !args->quiet && ::isatty(STDERR_FILENO) != 0;
-    const auto summary = run_simulation(config, options);
+    install_interrupt_handlers();
+    nlohmann::json summary;
+    try {
+      summary = run_simulation(config, options);
+    } catch (const RunInterrupted& e) {
+      std::fflush(stdout);
+      fmt::print(stderr, "enskog: {}\n", e.what());
+      return e.exit_status();
+    }
     const auto& y = summary["y"];
     const auto& t = summary["T"];
     if (config.hard()) {

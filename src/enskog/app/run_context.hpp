@@ -1,7 +1,8 @@
 // What a model's run loop gets from `enskog run`: the validated config, the System built
 // from it, the observers, and the summary to add its own results to. The loops
 // themselves live in run_soft.cpp and run_hard.cpp and are selected by name through
-// model_registry.hpp.
+// model_registry.hpp. A resumed run also gets the checkpoint, read up to the model's
+// own part (see run_checkpoint.hpp).
 #pragma once
 
 #include <memory>
@@ -10,6 +11,7 @@
 
 #include "enskog/app/run_simulation.hpp"
 #include "enskog/core/system.hpp"
+#include "enskog/io/checkpoint.hpp"
 #include "enskog/io/run_config.hpp"
 #include "enskog/measure/observer.hpp"
 #include "enskog/measure/thermo_observer.hpp"
@@ -23,6 +25,7 @@ struct RunContext {
   std::vector<std::unique_ptr<Observer>>& observers;
   ThermoObserver& thermo;
   nlohmann::json& summary;
+  CheckpointReader* resume = nullptr;  // set when continuing from a checkpoint
 
   void observe(const Sample& sample) const {
     for (auto& o : observers) o->observe(sample);

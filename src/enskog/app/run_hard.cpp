@@ -1,12 +1,16 @@
 // The hard-sphere run loop: the event-driven engine runs from one sample, driver action
 // or phase end to the next; the observers see the System at each sample time.
+// Checkpoints are written after a sample within a phase (and at the end) and hold the
+// engine's whole state, so no event is predicted anew on resume.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <numbers>
+#include <optional>
 
 #include "enskog/app/model_registry.hpp"
 #include "enskog/app/progress.hpp"
+#include "enskog/app/run_checkpoint.hpp"
 #include "enskog/drive/registry.hpp"
 #include "enskog/hard/hard_sphere_engine.hpp"
 
@@ -41,6 +45,10 @@ void run_hard_model(RunContext& ctx) {
   settings.restitution = config.contact.restitution;
   settings.skin = config.run.skin;
   settings.elastic_below = config.contact.elastic_below;
+  // The engine's constructor sorts the store and predicts every event; a resumed run then
+  // puts back the checkpoint's store and the engine's state.
+  std::optional<Particles> restored;
+  if (ctx.resume != nullptr) restored = system.particles;
   HardSphereEngine engine(system, settings);
 
   std::uint64_t actions = 0;
@@ -74,11 +82,53 @@ void run_hard_model(RunContext& ctx) {
     engine.reset_sums();
   };
 
+  // Where the loop stands: phase 0 equilibrates, 1 measures, 2 is done; the next sample
+  // of the phase is its k-th.
+  std::uint64_t phase = 0;
+  std::uint64_t next_k = 1;
+  std::uint64_t collisions_before = 0;
+  std::uint64_t rebuilds_before = 0;
+  double wall_before = 0.0;  // measured wall seconds of earlier sessions of a resumed run
+  if (ctx.resume != nullptr) {
+    CheckpointReader& in = *ctx.resume;
+    system.particles = std::move(*restored);
+    in.expect_tag("hard_run");
+    in.get(phase);
+    in.get(next_k);
+    in.get(actions);
+    in.get(sample_count);
+    in.get(collisions_before);
+    in.get(rebuilds_before);
+    in.get(wall_before);
+    if (phase > 2 || next_k == 0) in.fail("bad loop position");
+    driver->restore_state(in);
+    engine.restore_state(in);
+    if (!in.at_end()) in.fail("unexpected bytes after the engine state");
+  }
+  auto measure_start = std::chrono::steady_clock::now();
+  const auto measured_wall = [&] {
+    if (phase == 0) return 0.0;
+    return wall_before + std::chrono::duration<double>(std::chrono::steady_clock::now() - measure_start).count();
+  };
+  const ModelStateWriter save_state = [&](CheckpointWriter& out) {
+    out.tag("hard_run");
+    out.put(phase);
+    out.put(next_k);
+    out.put(actions);
+    out.put(sample_count);
+    out.put(collisions_before);
+    out.put(rebuilds_before);
+    out.put(measured_wall());
+    driver->save_state(out);
+    engine.save_state(out);
+  };
+  RunCheckpointer checkpoints(ctx, config.run.checkpoint_interval, system.time);
+
   Progress progress(ctx.options.progress, total_samples);
   // Samples at start + k * every within each phase, and at its end.
   const auto run_phase = [&](double start, double end, bool measuring) {
-    for (std::uint64_t k = 1;; ++k) {
-      const double t_sample = std::min(start + static_cast<double>(k) * every, end);
+    while (true) {
+      const double t_sample = std::min(start + static_cast<double>(next_k) * every, end);
       while (next_action() <= t_sample) {
         engine.advance_to(next_action());
         act();
@@ -87,17 +137,28 @@ void run_hard_model(RunContext& ctx) {
       observe(measuring);
       progress.update(++sample_count, system.time, ctx.thermo.last().y);
       if (t_sample >= end) break;
+      ++next_k;
+      checkpoints.at_safe_point(system.time, save_state);
     }
+    next_k = 1;
+    ++phase;
   };
-  observe(false);
-  if (t_eq > 0.0) run_phase(0.0, t_eq, false);
-  driver->end_equilibration();
-  engine.reset_sums();
-  const std::uint64_t collisions_before = engine.collisions();
-  const std::uint64_t rebuilds_before = engine.list_rebuilds();
-  const auto measure_start = std::chrono::steady_clock::now();
-  run_phase(t_eq, t_end, true);
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - measure_start).count();
+  if (phase == 0) {
+    if (ctx.resume == nullptr) observe(false);
+    if (t_eq > 0.0) {
+      run_phase(0.0, t_eq, false);
+    } else {
+      phase = 1;
+    }
+    driver->end_equilibration();
+    engine.reset_sums();
+    collisions_before = engine.collisions();
+    rebuilds_before = engine.list_rebuilds();
+    measure_start = std::chrono::steady_clock::now();
+  }
+  if (phase == 1) run_phase(t_eq, t_end, true);
+  const double wall = measured_wall();
+  checkpoints.write(save_state);
   progress.finish();
 
   auto& summary = ctx.summary;

@@ -7,10 +7,12 @@
 #include <cmath>
 #include <memory>
 #include <numbers>
+#include <optional>
 #include <sstream>
 #include <vector>
 
 #include "enskog/app/model_registry.hpp"
+#include "enskog/app/run_checkpoint.hpp"
 #include "enskog/app/run_context.hpp"
 #include "enskog/core/error.hpp"
 #include "enskog/core/version.hpp"
@@ -68,16 +70,24 @@ std::string resolved_config_text(const RunConfig& config) {
 
 nlohmann::json run_simulation(const RunConfig& config, const RunOptions& options) {
   const ModelRunner run_model = model_runner(config.system.model);
-  prepare_output_directory(options.out_dir, options.force);
   const auto seed = static_cast<std::uint64_t>(config.run.seed);
+  std::optional<CheckpointReader> resume;
+  System system;
+  if (options.resume) {
+    resume.emplace(open_run_checkpoint(options.out_dir, config));
+    system = restore_system(*resume);
+    if (::access(options.out_dir.c_str(), W_OK) != 0) {
+      throw Error("output directory '" + options.out_dir.string() + "' is not writable");
+    }
+  } else {
+    prepare_output_directory(options.out_dir, options.force);
+    system = make_positions(config.system.init, static_cast<std::size_t>(config.system.n_particles), config.system.phi,
+                            units::diameter, seed);
+    assign_maxwell_velocities(system, config.drive.temperature, seed);
+    write_file_atomically(options.out_dir / "config.toml", resolved_config_text(config));
+  }
 
-  System system = make_positions(config.system.init, static_cast<std::size_t>(config.system.n_particles),
-                                 config.system.phi, units::diameter, seed);
-  assign_maxwell_velocities(system, config.drive.temperature, seed);
-
-  write_file_atomically(options.out_dir / "config.toml", resolved_config_text(config));
-
-  auto thermo = std::make_unique<ThermoObserver>(options.out_dir / "timeseries.csv", config.hard());
+  auto thermo = std::make_unique<ThermoObserver>(options.out_dir / "timeseries.csv", config.hard(), options.resume);
   ThermoObserver& thermo_ref = *thermo;
   std::vector<std::unique_ptr<Observer>> observers;
   observers.push_back(std::move(thermo));
@@ -89,6 +99,7 @@ nlohmann::json run_simulation(const RunConfig& config, const RunOptions& options
     observers.push_back(std::make_unique<RdfObserver>(rdf_max, static_cast<int>(config.measure.rdf_bins),
                                                       static_cast<int>(config.measure.rdf_every)));
   }
+  if (resume) restore_observers(*resume, observers);
 
   nlohmann::json summary;
   summary["enskog_version"] = version;
@@ -103,7 +114,7 @@ nlohmann::json run_simulation(const RunConfig& config, const RunOptions& options
       {"packing_fraction", system.packing_fraction()},
   };
 
-  RunContext context{config, options, system, observers, thermo_ref, summary};
+  RunContext context{config, options, system, observers, thermo_ref, summary, resume ? &*resume : nullptr};
   run_model(context);
 
   for (auto& o : observers) o->finish(options.out_dir, summary);

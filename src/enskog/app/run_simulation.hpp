@@ -16,9 +16,11 @@ struct RunOptions {
   std::filesystem::path out_dir = "out";
   bool force = false;     // allow a non-empty output directory
   bool progress = false;  // print a progress line to stderr
+  bool resume = false;    // continue from out_dir's checkpoint (see run_checkpoint.hpp)
 };
 
-// Returns the summary that was written to out_dir/summary.json.
+// Returns the summary that was written to out_dir/summary.json. With options.resume the
+// run continues from out_dir/checkpoint.bin, which must have been written with config.
 nlohmann::json run_simulation(const RunConfig& config, const RunOptions& options);
 
 // A TOML table as JSON (the summary's "parameters").

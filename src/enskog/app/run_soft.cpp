@@ -1,12 +1,16 @@
-// The soft-sphere run loop: equilibration and measurement in steps of dt.
+// The soft-sphere run loop: equilibration and measurement in steps of dt. Checkpoints
+// are written after a sample or the end of equilibration (the engine is then
+// synchronised), from the state the loop continues with.
 #include <fmt/format.h>
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <optional>
 
 #include "enskog/app/model_registry.hpp"
 #include "enskog/app/progress.hpp"
+#include "enskog/app/run_checkpoint.hpp"
 #include "enskog/core/error.hpp"
 #include "enskog/drive/registry.hpp"
 #include "enskog/soft/soft_sphere_engine.hpp"
@@ -22,18 +26,18 @@ int threads_to_use(std::int64_t requested, std::size_t particles) {
   return static_cast<int>(std::min(requested, useful));
 }
 
-void check_stability(const Sample& sample, const ThermoRow& row) {
+void check_stability(const Sample& sample, const ThermoRow& row, double max_overlap) {
   if (!std::isfinite(row.temperature) || !std::isfinite(row.y)) {
     throw Error(
         fmt::format("run unstable at t = {:.4f}: non-finite temperature or pressure; "
                     "likely run.dt too large for contact.stiffness",
                     sample.time));
   }
-  if (row.max_overlap_over_d > 0.05) {
+  if (row.max_overlap_over_d > max_overlap) {
     throw Error(
-        fmt::format("run unstable at t = {:.4f}: overlap {:.3g} d exceeds 0.05 d; "
+        fmt::format("run unstable at t = {:.4f}: overlap {:.3g} d exceeds run.max_overlap = {:.3g} d; "
                     "contact.stiffness too low for the temperature, or cohesion too strong",
-                    sample.time, row.max_overlap_over_d));
+                    sample.time, row.max_overlap_over_d, max_overlap));
   }
 }
 
@@ -54,6 +58,10 @@ void run_soft_model(RunContext& ctx) {
   engine_settings.dt = config.run.dt;
   engine_settings.skin = config.run.skin;
   engine_settings.threads = threads_to_use(config.run.threads, system.size());
+  // The engine's constructor builds the list (reordering the store) and computes forces;
+  // a resumed run then puts back the checkpoint's store and the engine's state.
+  std::optional<Particles> restored;
+  if (ctx.resume != nullptr) restored = system.particles;
   SoftSphereEngine engine(system, law, engine_settings, *driver);
 
   const auto equilibration = static_cast<std::uint64_t>(config.run.equilibration_steps);
@@ -68,15 +76,42 @@ void run_soft_model(RunContext& ctx) {
     sample.pairs = &engine.pair_sums();
     sample.temperature = temperature(system);
     ctx.observe(sample);
-    check_stability(sample, ctx.thermo.last());
+    check_stability(sample, ctx.thermo.last(), config.run.max_overlap);
   };
 
+  std::uint64_t step = 0;
+  double wall_before = 0.0;  // measured wall seconds of earlier sessions of a resumed run
+  if (ctx.resume != nullptr) {
+    CheckpointReader& in = *ctx.resume;
+    system.particles = std::move(*restored);
+    in.expect_tag("soft_run");
+    in.get(step);
+    in.get(wall_before);
+    if (step > total) in.fail("its step is beyond the run's end");
+    driver->restore_state(in);
+    engine.restore_state(in);
+    if (!in.at_end()) in.fail("unexpected bytes after the engine state");
+  }
   Progress progress(ctx.options.progress, total);
-  observe(0);
-  if (equilibration == 0) driver->end_equilibration();
+  if (ctx.resume == nullptr) {
+    observe(0);
+    if (equilibration == 0) driver->end_equilibration();
+  }
   std::chrono::steady_clock::time_point measure_start = std::chrono::steady_clock::now();
+  const auto measured_wall = [&] {
+    if (step < equilibration) return 0.0;
+    return wall_before + std::chrono::duration<double>(std::chrono::steady_clock::now() - measure_start).count();
+  };
+  const ModelStateWriter save_state = [&](CheckpointWriter& out) {
+    out.tag("soft_run");
+    out.put(step);
+    out.put(measured_wall());
+    driver->save_state(out);
+    engine.save_state(out);
+  };
+  RunCheckpointer checkpoints(ctx, static_cast<double>(config.run.checkpoint_every), static_cast<double>(step));
   // Advance to the next sample or to the end of equilibration, whichever comes first.
-  for (std::uint64_t step = 0; step < total;) {
+  while (step < total) {
     std::uint64_t next = std::min(total, (step / every + 1) * every);
     if (step < equilibration) next = std::min(next, equilibration);
     engine.advance(next - step);
@@ -89,8 +124,10 @@ void run_soft_model(RunContext& ctx) {
       driver->end_equilibration();
       measure_start = std::chrono::steady_clock::now();
     }
+    if (step < total) checkpoints.at_safe_point(static_cast<double>(step), save_state);
   }
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - measure_start).count();
+  const double wall = measured_wall();
+  checkpoints.write(save_state);
   progress.finish();
 
   auto& summary = ctx.summary;

@@ -10,6 +10,7 @@
 #include <string>
 
 #include "enskog/core/system.hpp"
+#include "enskog/io/checkpoint.hpp"
 
 namespace enskog {
 
@@ -26,6 +27,11 @@ class Driver {
   }
   // Called once when the measured part of the run begins (tuning drivers freeze here).
   virtual void end_equilibration() {}
+  // Everything that changes during a run (a tuned amplitude, tuning sums, a random
+  // generator), for checkpoints; restore_state reads back what save_state wrote, into a
+  // driver built from the same settings. A driver without such state keeps the defaults.
+  virtual void save_state(CheckpointWriter& /*out*/) const {}
+  virtual void restore_state(CheckpointReader& /*in*/) {}
   // Name and parameters (as used, after any tuning) for summary.json.
   [[nodiscard]] virtual nlohmann::json describe() const = 0;
 };

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <numbers>
 
 namespace enskog {
@@ -18,13 +19,23 @@ void RandomAccelerationDriver::apply(System& system, double dt, double kinetic_e
   auto& p = system.particles;
   const double kick = amplitude_ * dt;
   Vec3 added;
+  // 32 random bits per number are plenty for a kick; with Marsaglia's (1972) direction
+  // (no trigonometry) this is about 4x cheaper than 53-bit uniforms with cos and sin.
+  auto symmetric = [this] { return static_cast<double>(static_cast<std::int32_t>(rng_())) * 0x1.0p-31; };
   for (std::size_t i = 0; i < n; ++i) {
-    const double r = 2.0 * uniform01(rng_) - 1.0;
-    // Uniform direction: cos(theta) uniform in [-1, 1], azimuth uniform.
-    const double cos_t = 2.0 * uniform01(rng_) - 1.0;
-    const double sin_t = std::sqrt(std::max(0.0, 1.0 - cos_t * cos_t));
-    const double az = 2.0 * std::numbers::pi * uniform01(rng_);
-    const Vec3 dv{kick * r * sin_t * std::cos(az), kick * r * sin_t * std::sin(az), kick * r * cos_t};
+    const double r = symmetric();  // R uniform in [-1, 1)
+    // Uniform direction on the sphere (Marsaglia): (a, b) uniform in the unit disc,
+    // s = a^2 + b^2, u = (2 a sqrt(1 - s), 2 b sqrt(1 - s), 1 - 2 s).
+    double a = 0.0;
+    double b = 0.0;
+    double s = 2.0;
+    while (s >= 1.0 || s == 0.0) {
+      a = symmetric();
+      b = symmetric();
+      s = a * a + b * b;
+    }
+    const double scale = 2.0 * std::sqrt(1.0 - s) * kick * r;
+    const Vec3 dv{a * scale, b * scale, (1.0 - 2.0 * s) * kick * r};
     p.vx[i] += dv.x;
     p.vy[i] += dv.y;
     p.vz[i] += dv.z;
@@ -83,6 +94,32 @@ void RandomAccelerationDriver::end_equilibration() {
     for (std::size_t k = half; k < log_amplitudes_.size(); ++k) sum += log_amplitudes_[k];
     amplitude_ = std::exp(sum / static_cast<double>(log_amplitudes_.size() - half));
   }
+}
+
+void RandomAccelerationDriver::save_state(CheckpointWriter& out) const {
+  out.tag("random_acceleration");
+  out.put(amplitude_);
+  out.put(tuning_);
+  out.put(rng_state(rng_));
+  out.put(window_sum_);
+  out.put(window_steps_);
+  out.put(updates_);
+  out.put(log_amplitudes_);
+  out.put(window_input_);
+  out.put(window_start_energy_);
+}
+
+void RandomAccelerationDriver::restore_state(CheckpointReader& in) {
+  in.expect_tag("random_acceleration");
+  in.get(amplitude_);
+  in.get(tuning_);
+  if (!set_rng_state(rng_, in.get_string())) in.fail("bad random generator state of the driver");
+  in.get(window_sum_);
+  in.get(window_steps_);
+  in.get(updates_);
+  in.get(log_amplitudes_);
+  in.get(window_input_);
+  in.get(window_start_energy_);
 }
 
 nlohmann::json RandomAccelerationDriver::describe() const {

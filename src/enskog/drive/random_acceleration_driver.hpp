@@ -31,12 +31,13 @@ class RandomAccelerationDriver final : public Driver {
   void apply(System& system, double dt, double kinetic_energy) override;
   void end_equilibration() override;
   [[nodiscard]] nlohmann::json describe() const override;
+  void save_state(CheckpointWriter& out) const override;
+  void restore_state(CheckpointReader& in) override;
   [[nodiscard]] double amplitude() const { return amplitude_; }
 
  private:
   void tune(std::size_t n, double kinetic_energy);
 
- public:
  private:
   RandomAccelerationSettings settings_;
   double amplitude_;

@@ -371,4 +371,87 @@ double HardSphereEngine::smallest_gap() const {
   return smallest;
 }
 
+void HardSphereEngine::save_state(CheckpointWriter& out) const {
+  out.tag("hard_engine");
+  out.put(now_);
+  out.put(t0_);
+  out.put(bodies_);
+  out.put(events_);
+  std::vector<double> event_times(n_);
+  for (std::size_t i = 0; i < n_; ++i) event_times[i] = tree_.time(i);
+  out.put(event_times);
+  out.put(capacity_);
+  out.put(neighbors_);
+  out.put(reverse_);
+  out.put(neighbor_count_);
+  out.put(cx_);
+  out.put(cy_);
+  out.put(cz_);
+  out.put(cell_capacity_);
+  out.put(cell_x_);
+  out.put(cell_y_);
+  out.put(cell_z_);
+  out.put(cell_index_);
+  out.put(cell_count_);
+  out.put(slot_);
+  out.put(kinetic_);
+  out.put(last_event_time_);
+  out.put(sums_);
+  out.put(collisions_);
+  out.put(rebuilds_);
+  out.put(stale_);
+  out.put(collapse_check_collisions_);
+  out.put(collapse_check_time_);
+  out.put(thermal_time_);
+}
+
+void HardSphereEngine::restore_state(CheckpointReader& in) {
+  in.expect_tag("hard_engine");
+  in.get(now_);
+  in.get(t0_);
+  in.get_sized(bodies_, n_ + 1, "the hard-sphere bodies");
+  in.get_sized(events_, n_, "the pending events");
+  std::vector<double> event_times;
+  in.get_sized(event_times, n_, "the event times");
+  for (const Event& e : events_) {
+    if (e.partner != shell_exit && (e.partner < 0 || static_cast<std::size_t>(e.partner) >= n_)) {
+      in.fail("an event partner is out of range");
+    }
+  }
+  tree_.set_all(n_, [&](std::size_t i) { return event_times[i]; });
+  in.get(capacity_);
+  in.get_sized(neighbors_, n_ * capacity_, "the neighbour lists");
+  in.get_sized(reverse_, n_ * capacity_, "the neighbour lists");
+  in.get_sized(neighbor_count_, n_, "the neighbour counts");
+  for (std::size_t k = 0; k < neighbors_.size(); ++k) {
+    if (neighbors_[k] > n_) in.fail("a neighbour is out of range");
+  }
+  for (const auto c : neighbor_count_) {
+    if (c > capacity_) in.fail("a neighbour count exceeds the list room");
+  }
+  in.get_sized(cx_, n_, "the shell centres");
+  in.get_sized(cy_, n_, "the shell centres");
+  in.get_sized(cz_, n_, "the shell centres");
+  const std::size_t cells = cell_count_.size();
+  in.get(cell_capacity_);
+  in.get_sized(cell_x_, cells * cell_capacity_, "the cell grid");
+  in.get_sized(cell_y_, cells * cell_capacity_, "the cell grid");
+  in.get_sized(cell_z_, cells * cell_capacity_, "the cell grid");
+  in.get_sized(cell_index_, cells * cell_capacity_, "the cell grid");
+  in.get_sized(cell_count_, cells, "the cell grid");
+  in.get_sized(slot_, n_, "the cell slots");
+  for (const auto c : cell_count_) {
+    if (c > cell_capacity_) in.fail("a cell count exceeds the cell room");
+  }
+  in.get(kinetic_);
+  in.get(last_event_time_);
+  in.get(sums_);
+  in.get(collisions_);
+  in.get(rebuilds_);
+  in.get(stale_);
+  in.get(collapse_check_collisions_);
+  in.get(collapse_check_time_);
+  in.get(thermal_time_);
+}
+
 }  // namespace enskog

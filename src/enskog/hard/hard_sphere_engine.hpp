@@ -25,6 +25,7 @@
 #include "enskog/core/huge_page_allocator.hpp"
 #include "enskog/core/system.hpp"
 #include "enskog/hard/event_tree.hpp"
+#include "enskog/io/checkpoint.hpp"
 
 namespace enskog {
 
@@ -82,6 +83,12 @@ class HardSphereEngine {
     hook_context_ = context;
   }
   [[nodiscard]] double time() const { return now_; }
+  // The whole engine state after an advance_to (delayed states, pending events, lists,
+  // cells, counters), for checkpoints: an engine built from the same settings on the
+  // restored System and given this continues bit for bit as the one that saved it (no
+  // event is predicted again).
+  void save_state(CheckpointWriter& out) const;
+  void restore_state(CheckpointReader& in);
   [[nodiscard]] double diameter() const { return diameter0_ + growth_ * (now_ - t0_); }
 
  private:

@@ -177,11 +177,13 @@ const std::vector<std::string>& soft_only_keys() {
                                                 "run.equilibration_steps",
                                                 "run.steps",
                                                 "run.sample_every",
-                                                "run.threads"};
+                                                "run.threads",
+                                                "run.max_overlap",
+                                                "run.checkpoint_every"};
   return keys;
 }
 const std::vector<std::string>& hard_only_keys() {
-  static const std::vector<std::string> keys = {"contact.elastic_below", "drive.interval"};
+  static const std::vector<std::string> keys = {"contact.elastic_below", "drive.interval", "run.checkpoint_interval"};
   return keys;
 }
 
@@ -301,6 +303,14 @@ void validate(const RunConfig& c, const KeyReader& keys) {
   } else {
     validate_soft_run(c);
   }
+  require(run.checkpoint_every >= 0, "run.checkpoint_every", std::to_string(run.checkpoint_every),
+          "must be >= 0 (steps; 0: off)");
+  require(std::isfinite(run.checkpoint_interval) && run.checkpoint_interval >= 0.0, "run.checkpoint_interval",
+          render(run.checkpoint_interval), "must be >= 0 (simulated time; 0: off)");
+  require(std::isfinite(run.checkpoint_seconds) && run.checkpoint_seconds >= 0.0, "run.checkpoint_seconds",
+          render(run.checkpoint_seconds), "must be >= 0 (wall seconds; 0: off)");
+  require(std::isfinite(run.max_overlap) && run.max_overlap > 0.0 && run.max_overlap <= 0.5, "run.max_overlap",
+          render(run.max_overlap), "must be in (0, 0.5] (a fraction of d)");
   require(run.seed >= 0, "run.seed", std::to_string(run.seed), "must be >= 0");
   require(run.skin > 0.0 && run.skin <= units::diameter * (c.hard() ? 2.0 : 1.0), "run.skin", render(run.skin),
           c.hard() ? "must be in (0, 4] (at most 2 d)" : "must be in (0, 2] (at most d)");
@@ -359,7 +369,11 @@ RunConfig parse_run_config(toml::table table, const std::vector<std::string>& ov
   keys.read("run.sample_interval", c.run.sample_interval);
   keys.read("run.seed", c.run.seed);
   keys.read("run.skin", c.run.skin);
+  keys.read("run.max_overlap", c.run.max_overlap);
   keys.read("run.threads", c.run.threads);
+  keys.read("run.checkpoint_every", c.run.checkpoint_every);
+  keys.read("run.checkpoint_interval", c.run.checkpoint_interval);
+  keys.read("run.checkpoint_seconds", c.run.checkpoint_seconds);
   keys.read("measure.histogram_times", c.measure.histogram_times);
   keys.read("measure.histogram_bins", c.measure.histogram_bins);
   keys.read("measure.rdf_bins", c.measure.rdf_bins);
@@ -402,8 +416,10 @@ toml::table RunConfig::to_toml() const {
   if (hard()) {
     contact_table.insert("elastic_below", contact.elastic_below);
     drive_table.insert("interval", drive.interval);
-    run_table = toml::table{
-        {"equilibration_time", run.equilibration_time}, {"time", run.time}, {"sample_interval", run.sample_interval}};
+    run_table = toml::table{{"equilibration_time", run.equilibration_time},
+                            {"time", run.time},
+                            {"sample_interval", run.sample_interval},
+                            {"checkpoint_interval", run.checkpoint_interval}};
   } else {
     contact_table.insert("stiffness", contact.stiffness);
     contact_table.insert("hamaker", contact.hamaker);
@@ -414,10 +430,13 @@ toml::table RunConfig::to_toml() const {
                             {"equilibration_steps", run.equilibration_steps},
                             {"steps", run.steps},
                             {"sample_every", run.sample_every},
-                            {"threads", run.threads}};
+                            {"threads", run.threads},
+                            {"checkpoint_every", run.checkpoint_every},
+                            {"max_overlap", run.max_overlap}};
   }
   run_table.insert("seed", run.seed);
   run_table.insert("skin", run.skin);
+  run_table.insert("checkpoint_seconds", run.checkpoint_seconds);
   return toml::table{
       {"system",
        toml::table{

@@ -51,6 +51,13 @@ struct RunSettings {
   std::int64_t seed = 1;
   double skin = 0.1;  // soft: measured fastest at phi = 0.3 and 0.54; hard: see hard_default_skin
   std::int64_t threads = 1;
+  double max_overlap = 0.05;  // soft: a larger overlap (in units of d) stops the run as unstable
+  // Checkpoints (besides the one at the end): every checkpoint_every steps (soft) or
+  // checkpoint_interval of simulated time (hard), and every checkpoint_seconds of wall
+  // time; 0 turns each off.
+  std::int64_t checkpoint_every = 0;
+  double checkpoint_interval = 0.0;
+  double checkpoint_seconds = 60.0;
 };
 inline constexpr double soft_default_skin = 0.1;
 // The hard model's neighbour shell, fastest measured at phi = 0.3 (2.0) and 0.45 (1.4)

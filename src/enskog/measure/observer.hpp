@@ -1,6 +1,7 @@
 // Measurements are observers: the run loop hands each of them a Sample every
 // sample_every steps (soft) or sample_interval (hard), and at the end each writes its files and its part of
-// summary.json. A new measurement is a new Observer subclass added in run/observers.
+// summary.json. A new measurement is a new Observer subclass constructed in
+// app/run_simulation.cpp; it saves what it has accumulated into checkpoints.
 #pragma once
 
 #include <cstdint>
@@ -9,6 +10,7 @@
 
 #include "enskog/core/system.hpp"
 #include "enskog/hard/hard_sphere_engine.hpp"
+#include "enskog/io/checkpoint.hpp"
 #include "enskog/soft/pair_forces.hpp"
 
 namespace enskog {
@@ -29,6 +31,11 @@ class Observer {
   virtual void observe(const Sample& sample) = 0;
   // Writes the observer's files into dir and its results into summary.
   virtual void finish(const std::filesystem::path& dir, nlohmann::json& summary) = 0;
+  // Everything accumulated so far, for checkpoints: restore_state, on an observer built
+  // with the same settings, reads back what save_state wrote, so that the resumed run's
+  // output is that of an uninterrupted one.
+  virtual void save_state(CheckpointWriter& out) = 0;
+  virtual void restore_state(CheckpointReader& in) = 0;
 };
 
 }  // namespace enskog

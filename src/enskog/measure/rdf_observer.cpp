@@ -38,6 +38,26 @@ void RdfObserver::observe(const Sample& sample) {
   ++taken_;
 }
 
+void RdfObserver::save_state(CheckpointWriter& out) {
+  out.tag("rdf");
+  out.put(seen_);
+  out.put(taken_);
+  out.put(density_);
+  out.put(n_);
+  out.put(diameter_);
+  out.put(counts_);
+}
+
+void RdfObserver::restore_state(CheckpointReader& in) {
+  in.expect_tag("rdf");
+  in.get(seen_);
+  in.get(taken_);
+  in.get(density_);
+  in.get(n_);
+  in.get(diameter_);
+  in.get_sized(counts_, counts_.size(), "the rdf histogram");
+}
+
 std::vector<double> RdfObserver::g() const {
   std::vector<double> g(counts_.size(), 0.0);
   if (taken_ == 0) return g;

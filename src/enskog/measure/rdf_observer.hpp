@@ -15,6 +15,8 @@ class RdfObserver final : public Observer {
   RdfObserver(double r_max, int bins, int every);
   void observe(const Sample& sample) override;
   void finish(const std::filesystem::path& dir, nlohmann::json& summary) override;
+  void save_state(CheckpointWriter& out) override;
+  void restore_state(CheckpointReader& in) override;
 
   [[nodiscard]] std::vector<double> g() const;
   [[nodiscard]] double bin_width() const { return r_max_ / static_cast<double>(counts_.size()); }

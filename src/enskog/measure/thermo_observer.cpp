@@ -33,8 +33,10 @@ ThermoRow thermo_row(const Sample& s) {
   return row;
 }
 
-ThermoObserver::ThermoObserver(const std::filesystem::path& timeseries_path, bool hard_spheres)
-    : out_(timeseries_path), hard_(hard_spheres) {
+ThermoObserver::ThermoObserver(const std::filesystem::path& timeseries_path, bool hard_spheres, bool resuming)
+    : path_(timeseries_path), hard_(hard_spheres) {
+  if (resuming) return;
+  out_.open(timeseries_path);
   if (!out_) throw Error("cannot write " + timeseries_path.string());
   out_ << (hard_ ? "t,T,T_mean,y,collisions\n" : "t,T,y,y_contact,y_cohesive,contacts,max_overlap_over_d\n");
 }
@@ -52,6 +54,35 @@ void ThermoObserver::observe(const Sample& sample) {
     measured_.push_back(last_);
     max_overlap_ = std::max(max_overlap_, last_.max_overlap_over_d);
   }
+}
+
+void ThermoObserver::save_state(CheckpointWriter& out) {
+  out_.flush();
+  if (!out_) throw Error("cannot write " + path_.string());
+  out.tag("thermo");
+  out.put(static_cast<std::uint64_t>(out_.tellp()));  // the bytes of timeseries.csv so far
+  out.put(measured_);
+  out.put(last_);
+  out.put(max_overlap_);
+}
+
+void ThermoObserver::restore_state(CheckpointReader& in) {
+  in.expect_tag("thermo");
+  const auto bytes = in.get<std::uint64_t>();
+  in.get(measured_);
+  in.get(last_);
+  in.get(max_overlap_);
+  std::error_code ec;
+  const auto size = std::filesystem::file_size(path_, ec);
+  if (ec || size < bytes) {
+    throw Error(fmt::format("cannot resume: {} has {} bytes, fewer than the {} of the checkpoint", path_.string(),
+                            ec ? 0 : size, bytes));
+  }
+  std::filesystem::resize_file(path_, bytes, ec);
+  if (ec) throw Error("cannot truncate " + path_.string() + ": " + ec.message());
+  out_.close();
+  out_.open(path_, std::ios::app);
+  if (!out_) throw Error("cannot write " + path_.string());
 }
 
 void ThermoObserver::finish(const std::filesystem::path& /*dir*/, nlohmann::json& summary) {

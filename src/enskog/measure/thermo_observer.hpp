@@ -23,13 +23,18 @@ ThermoRow thermo_row(const Sample& sample);
 
 class ThermoObserver final : public Observer {
  public:
-  ThermoObserver(const std::filesystem::path& timeseries_path, bool hard_spheres);
+  // A resumed run's observer (resuming) leaves the file alone until restore_state cuts it
+  // back to the rows of the checkpoint and appends from there.
+  ThermoObserver(const std::filesystem::path& timeseries_path, bool hard_spheres, bool resuming = false);
   void observe(const Sample& sample) override;
   void finish(const std::filesystem::path& dir, nlohmann::json& summary) override;
+  void save_state(CheckpointWriter& out) override;
+  void restore_state(CheckpointReader& in) override;
   [[nodiscard]] const ThermoRow& last() const { return last_; }
   [[nodiscard]] const std::vector<ThermoRow>& measured() const { return measured_; }
 
  private:
+  std::filesystem::path path_;
   std::ofstream out_;
   bool hard_;
   std::vector<ThermoRow> measured_;

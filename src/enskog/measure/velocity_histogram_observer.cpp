@@ -42,6 +42,39 @@ void VelocityHistogramObserver::observe(const Sample& sample) {
   while (next_ < times_.size() && times_[next_] <= sample.time + 1e-9) ++next_;
 }
 
+void VelocityHistogramObserver::save_state(CheckpointWriter& out) {
+  out.tag("velocity_histograms");
+  out.put(static_cast<std::uint64_t>(next_));
+  out.put(static_cast<std::uint64_t>(taken_.size()));
+  for (const auto& h : taken_) {
+    out.put(h.requested_time);
+    out.put(h.time);
+    out.put(h.temperature);
+    out.put(h.v_max);
+    out.put(h.px);
+    out.put(h.py);
+    out.put(h.pz);
+  }
+}
+
+void VelocityHistogramObserver::restore_state(CheckpointReader& in) {
+  in.expect_tag("velocity_histograms");
+  next_ = in.get<std::uint64_t>();
+  const auto taken = in.get<std::uint64_t>();
+  if (next_ > times_.size() || taken > times_.size()) in.fail("more velocity histograms than requested times");
+  taken_.assign(taken, Histogram{});
+  const auto bins = static_cast<std::size_t>(bins_);
+  for (auto& h : taken_) {
+    in.get(h.requested_time);
+    in.get(h.time);
+    in.get(h.temperature);
+    in.get(h.v_max);
+    in.get_sized(h.px, bins, "a velocity histogram");
+    in.get_sized(h.py, bins, "a velocity histogram");
+    in.get_sized(h.pz, bins, "a velocity histogram");
+  }
+}
+
 void VelocityHistogramObserver::finish(const std::filesystem::path& dir, nlohmann::json& summary) {
   if (times_.empty()) return;
   const auto path = dir / "velocity_histograms.csv";

@@ -14,6 +14,8 @@ class VelocityHistogramObserver final : public Observer {
   VelocityHistogramObserver(std::vector<double> times, int bins, double mass);
   void observe(const Sample& sample) override;
   void finish(const std::filesystem::path& dir, nlohmann::json& summary) override;
+  void save_state(CheckpointWriter& out) override;
+  void restore_state(CheckpointReader& in) override;
 
  private:
   struct Histogram {

@@ -129,4 +129,31 @@ bool VerletList::needs_rebuild(const System& system) const {
   return false;
 }
 
+void VerletList::save_state(CheckpointWriter& out) const {
+  out.tag("verlet_list");
+  out.put(static_cast<std::uint64_t>(builds_));
+  out.put(offsets_);
+  out.put(entries_);
+  out.put(x0_);
+  out.put(y0_);
+  out.put(z0_);
+}
+
+void VerletList::restore_state(CheckpointReader& in, std::size_t particles) {
+  in.expect_tag("verlet_list");
+  builds_ = static_cast<std::size_t>(in.get<std::uint64_t>());
+  in.get_sized(offsets_, particles + 1, "the neighbour list offsets");
+  in.get(entries_);
+  if (offsets_.front() != 0 || offsets_.back() != entries_.size()) in.fail("inconsistent neighbour list");
+  for (std::size_t i = 0; i < particles; ++i) {
+    if (offsets_[i] > offsets_[i + 1]) in.fail("inconsistent neighbour list");
+  }
+  for (const std::uint32_t e : entries_) {
+    if ((e >> shift_bits) >= particles) in.fail("neighbour list entry out of range");
+  }
+  in.get_sized(x0_, particles, "the neighbour list reference positions");
+  in.get_sized(y0_, particles, "the neighbour list reference positions");
+  in.get_sized(z0_, particles, "the neighbour list reference positions");
+}
+
 }  // namespace enskog

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "enskog/core/system.hpp"
+#include "enskog/io/checkpoint.hpp"
 #include "enskog/neighbor/cell_list.hpp"
 
 namespace enskog {
@@ -38,6 +39,10 @@ class VerletList {
   [[nodiscard]] std::size_t pair_count() const { return entries_.size(); }
   [[nodiscard]] std::size_t builds() const { return builds_; }
   [[nodiscard]] double cutoff() const { return cutoff_; }
+  // The list as built (rows, reference positions, build count), for checkpoints; a list
+  // restored into one of the same cutoff and skin continues exactly.
+  void save_state(CheckpointWriter& out) const;
+  void restore_state(CheckpointReader& in, std::size_t particles);
   [[nodiscard]] double skin() const { return skin_; }
 
  private:

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cstdlib>
 
 #include "enskog/core/error.hpp"
@@ -46,14 +47,21 @@ std::string plot_command(const Curve& c, int automatic_color) {
 void LongTable::add(const std::string& series, const std::vector<double>& values) {
   std::string row = series;
   for (const double v : values) row += std::isfinite(v) ? fmt::format(",{:.10g}", v) : std::string(",");
-  rows_.push_back(std::move(row));
+  const auto it = std::find(series_.begin(), series_.end(), series);
+  const auto index = static_cast<std::size_t>(it - series_.begin());
+  if (it == series_.end()) series_.push_back(series);
+  rows_.emplace_back(index, std::move(row));
 }
 
 void LongTable::write(const std::filesystem::path& path) const {
+  // Each series' rows together (in order of first appearance), so that gnuplot draws
+  // its lines unbroken by the rows of other series.
+  auto rows = rows_;
+  std::stable_sort(rows.begin(), rows.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
   std::string text = "series";
   for (const auto& c : columns_) text += "," + c;
   text += "\n";
-  for (const auto& r : rows_) text += r + "\n";
+  for (const auto& r : rows) text += r.second + "\n";
   write_file_atomically(path, text);
 }
 

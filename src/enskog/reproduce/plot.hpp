@@ -5,6 +5,7 @@
 
 #include <filesystem>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace enskog::reproduce {
@@ -20,7 +21,8 @@ class LongTable {
 
  private:
   std::vector<std::string> columns_;
-  std::vector<std::string> rows_;
+  std::vector<std::string> series_;
+  std::vector<std::pair<std::size_t, std::string>> rows_;  // (series index, text)
 };
 
 struct Curve {

@@ -38,11 +38,14 @@ struct Study {
   std::vector<double> phis;         // Figs 3, 10, 11
   double equilibration = 10.0;      // time units before measuring (soft)
   double time = 30.0;               // measured time (soft)
-  double series_time = 40.0;        // Figs 5, 7, 8: total length of y(t)
+  double series_time = 120.0;       // Figs 5, 7, 8: total length of y(t)
   std::vector<double> fig4_soft_e;  // Fig 4 soft restitutions
-  double fig4_soft_time = 600.0;    // phi = 0.05 collides rarely: long runs
-  double hard_time = 200.0;         // hard-sphere measured time
-  double fig4_hard_time = 20000.0;
+  // phi = 0.05 collides rarely: long runs, but shorter than the time after which an
+  // inelastic rescaled system at N = 500 turns its energy into a collective flow (about
+  // 2500 time units at e = 0.8, measured with hard spheres).
+  double fig4_soft_time = 1200.0;
+  double hard_time = 200.0;  // hard-sphere measured time
+  double fig4_hard_time = 1500.0;
   std::vector<double> fig10_e{1.0, 0.95, 0.9, 0.8};
   std::vector<double> fig4_hard_e{0.8, 0.85, 0.9, 0.95, 1.0};
 };
@@ -59,11 +62,10 @@ Study make_study(bool full) {
   for (int k = 1; k <= 12; ++k) s.phis.push_back(0.05 * k);
   s.equilibration = 20.0;
   s.time = 200.0;
-  s.series_time = 100.0;
+  s.series_time = 200.0;
   s.fig4_soft_e = {0.8, 0.85, 0.9, 0.95, 1.0};
-  s.fig4_soft_time = 3000.0;
+  s.fig4_soft_time = 2000.0;
   s.hard_time = 1000.0;
-  s.fig4_hard_time = 100000.0;
   return s;
 }
 
@@ -105,6 +107,13 @@ Values hard_point(double phi, double e, const std::string& init, double equilibr
 
 std::string p2(double v) { return fmt::format("{:.2f}", v); }
 
+// Dilute systems collide rarely: their measured time grows as (0.3 / phi)^power so that
+// the standard error of y stays near that at phi = 0.3 (power 3, Fig. 3's 2 % test) or
+// within a few percent (power 2, Figs 10-11).
+double dilute_time(double time, double phi, double power) {
+  return time * std::clamp(std::pow(0.3 / phi, power), 1.0, 30.0);
+}
+
 // Figs 10-11 drive: rescaling below phi = 0.45, random acceleration from 0.45 (the
 // paper's choice); elastic systems cannot tune a random-acceleration amplitude (no
 // dissipation) and are rescaled throughout.
@@ -123,7 +132,8 @@ std::vector<NamedPoint> study_points(const Study& s) {
     return p;
   }();
   for (const double phi : fig3_phis) {
-    add("fig03/soft_phi=" + p2(phi), soft_point(phi, 1.0, "fcc", "rescale", s.equilibration, s.time));
+    add("fig03/soft_phi=" + p2(phi),
+        soft_point(phi, 1.0, "fcc", "rescale", s.equilibration, dilute_time(s.time, phi, 3.0)));
     add("fig03/hard_phi=" + p2(phi), hard_point(phi, 1.0, "fcc", 0.1 * s.hard_time, s.hard_time));
   }
   for (const double e : s.fig4_soft_e) {
@@ -146,21 +156,23 @@ std::vector<NamedPoint> study_points(const Study& s) {
   }
   for (const double e : {0.9, 1.0}) {
     for (const double k : {700.0, 7000.0, 70000.0, 700000.0}) {
-      add(fmt::format("fig08/e={}_K={:.0f}", p2(e), k),
-          soft_point(0.54, e, "random", "rescale", eq_series, s.series_time - eq_series, k));
+      auto v = soft_point(0.54, e, "random", "rescale", eq_series, s.series_time - eq_series, k);
+      // K = 700 overlaps by up to ~10 % of d at T = 1: that is the point of the figure.
+      v.emplace_back("run.max_overlap", "0.25");
+      add(fmt::format("fig08/e={}_K={:.0f}", p2(e), k), std::move(v));
     }
-    add("fig08/hard_e=" + p2(e), hard_point(0.54, e, "random", 0.1 * s.hard_time, s.hard_time));
+    add("fig08/hard_e=" + p2(e), hard_point(0.54, e, "random", eq_series, s.series_time - eq_series));
   }
   for (const double e : s.fig10_e) {
     for (const double phi : s.phis) {
       add(fmt::format("fig10/e={}_phi={}", p2(e), p2(phi)),
-          soft_point(phi, e, "random", fig10_driver(phi, e), s.equilibration, s.time));
+          soft_point(phi, e, "random", fig10_driver(phi, e), s.equilibration, dilute_time(s.time, phi, 2.0)));
     }
   }
   for (const double a : {3.0e-12, 3.0e-10}) {
     for (const double phi : s.phis) {
       add(fmt::format("fig11/A={:.0e}_phi={}", a, p2(phi)),
-          soft_point(phi, 1.0, "random", "rescale", s.equilibration, s.time, 7.0e4, a));
+          soft_point(phi, 1.0, "random", "rescale", s.equilibration, dilute_time(s.time, phi, 2.0), 7.0e4, a));
     }
   }
   return points;
@@ -232,6 +244,67 @@ Estimate window_mean(const CsvTable& ts, double t0, double t1) {
   return {b.mean, b.stderr_};
 }
 
+// A relative deviation tested against a tolerance, point by point: reproduced when every
+// point is within it, partly when those outside are within 2 standard errors of it.
+class ToleranceCheck {
+ public:
+  explicit ToleranceCheck(double tolerance) : tolerance_(tolerance) {}
+  void add(double deviation, double sigma) {
+    ++total_;
+    if (!std::isfinite(deviation)) return;
+    if (std::abs(deviation) <= tolerance_) {
+      ++within_;
+    } else if (std::abs(deviation) - 2.0 * sigma <= tolerance_) {
+      ++consistent_;
+    }
+  }
+  void missing() { ++total_; }
+  [[nodiscard]] Verdict verdict() const {
+    if (total_ == 0) return Verdict::not_reproduced;
+    if (within_ == total_) return Verdict::reproduced;
+    return within_ + consistent_ == total_ ? Verdict::partly : Verdict::not_reproduced;
+  }
+  [[nodiscard]] std::string summary() const {
+    return fmt::format("{} of {} within {:.0f} %, {} more within 2 standard errors of it", within_, total_,
+                       100.0 * tolerance_, consistent_);
+  }
+
+ private:
+  double tolerance_;
+  int total_ = 0;
+  int within_ = 0;
+  int consistent_ = 0;
+};
+
+// y(t) averaged over windows of one time unit, for plotting.
+std::vector<std::pair<double, double>> smoothed(const CsvTable& ts, double window = 1.0) {
+  const auto& t = ts.column("t");
+  const auto& y = ts.column("y");
+  std::vector<std::pair<double, double>> out;
+  double sum_t = 0.0;
+  double sum_y = 0.0;
+  int count = 0;
+  double end = window;
+  for (std::size_t k = 1; k < t.size(); ++k) {
+    if (t[k] > end + 1e-9 && count > 0) {
+      out.emplace_back(sum_t / count, sum_y / count);
+      sum_t = sum_y = 0.0;
+      count = 0;
+      while (end < t[k] - 1e-9) end += window;
+    }
+    sum_t += t[k];
+    sum_y += y[k];
+    ++count;
+  }
+  if (count > 0) out.emplace_back(sum_t / count, sum_y / count);
+  return out;
+}
+
+// The windows of the y(t) figures: the plateau early on, and the end of the run.
+constexpr double plateau_begin = 0.1;
+constexpr double plateau_end = 0.4;
+constexpr double end_begin = 0.85;
+
 // ---------------------------------------------------------------------------------------
 // The figures. Each writes data/figNN.csv (and _theory.csv), draws, and returns its findings.
 
@@ -241,6 +314,14 @@ struct Context {
   fs::path dir;
   std::vector<double> fit_powers;
 };
+
+// The plateau value of a y(t) run (Figs 8-9): the mean over the plateau window.
+Estimate plateau(const Context& c, const std::string& name) {
+  const auto dir = c.results.dir(name);
+  if (dir.empty()) return {};
+  const double total = c.study.series_time;
+  return window_mean(CsvTable(dir / "timeseries.csv"), plateau_begin * total, plateau_end * total);
+}
 
 Curve points_curve(const std::string& file, const std::string& series, const std::string& title, int color) {
   return Curve{file, series, title, "errorbars", 2, 3, 4, color};
@@ -333,6 +414,9 @@ FigureReport figure3(const Context& c) {
   }
   double worst_soft = 0.0;
   double worst_hard = 0.0;
+  ToleranceCheck soft_check(0.02);
+  ToleranceCheck hard_check(0.02);
+  std::string fluid_text;
   std::string solid_text;
   bool solid_ok = true;
   bool all_ok = true;
@@ -343,8 +427,14 @@ FigureReport figure3(const Context& c) {
     if (hard.ok()) table.add("hard", {phi, hard.mean, hard.err});
     all_ok = all_ok && soft.ok() && hard.ok();
     if (phi <= 0.45 + 1e-9) {
-      if (soft.ok()) worst_soft = std::max(worst_soft, std::abs(soft.mean / cs_y(phi) - 1.0));
-      if (hard.ok()) worst_hard = std::max(worst_hard, std::abs(hard.mean / cs_y(phi) - 1.0));
+      const double cs = cs_y(phi);
+      soft_check.add(soft.mean / cs - 1.0, soft.err / cs);
+      hard_check.add(hard.mean / cs - 1.0, hard.err / cs);
+      fluid_text +=
+          fmt::format("phi = {:.2f}: soft {} ± {:.1f} %, hard {} ± {:.1f} %; ", phi, pct(soft.mean / cs - 1.0),
+                      100.0 * soft.err / cs, pct(hard.mean / cs - 1.0), 100.0 * hard.err / cs);
+      if (soft.ok()) worst_soft = std::max(worst_soft, std::abs(soft.mean / cs - 1.0));
+      if (hard.ok()) worst_hard = std::max(worst_hard, std::abs(hard.mean / cs - 1.0));
     } else if (phi >= 0.55 - 1e-9) {
       const double solid = theory::speedy_fcc_z(phi) - 1.0;
       solid_text += fmt::format("phi = {:.2f}: soft {} , hard {} vs solid {:.2f} (CS {:.2f}); ", phi,
@@ -382,12 +472,13 @@ FigureReport figure3(const Context& c) {
       "N = 500, FCC start, e = 1, T = 1, rescaling; soft K = 7e4, dt = 1e-4, {} + {} time units; "
       "hard spheres {} time units measured.",
       c.study.equilibration, c.study.time, c.study.hard_time);
-  r.findings.push_back({"soft spheres (K = 7e4) follow Carnahan-Starling in the fluid (within 2 % for phi <= 0.45)",
-                        fmt::format("largest |y/y_CS - 1| for phi <= 0.45: {:.2f} %", 100.0 * worst_soft),
-                        worst_soft <= 0.02 && all_ok ? Verdict::reproduced : Verdict::not_reproduced});
+  r.findings.push_back(
+      {"soft spheres (K = 7e4) follow Carnahan-Starling in the fluid (within 2 % for phi <= 0.45)",
+       fluid_text + fmt::format("soft: largest |y/y_CS - 1| {:.2f} %; ", 100.0 * worst_soft) + soft_check.summary(),
+       all_ok ? soft_check.verdict() : Verdict::not_reproduced});
   r.findings.push_back({"hard spheres follow Carnahan-Starling in the fluid (within 2 % for phi <= 0.45)",
-                        fmt::format("largest |y/y_CS - 1| for phi <= 0.45: {:.2f} %", 100.0 * worst_hard),
-                        worst_hard <= 0.02 && all_ok ? Verdict::reproduced : Verdict::not_reproduced});
+                        fmt::format("hard: largest |y/y_CS - 1| {:.2f} %; ", 100.0 * worst_hard) + hard_check.summary(),
+                        all_ok ? hard_check.verdict() : Verdict::not_reproduced});
   r.findings.push_back(
       {"above melting the FCC start stays solid: y on the solid branch, below the fluid's CS value "
        "(the transition is visible)",
@@ -406,6 +497,7 @@ FigureReport figure4(const Context& c) {
   LongTable theory({"e", "ratio"});
   std::string evidence[2];
   double worst[2] = {0.0, 0.0};
+  ToleranceCheck checks[2] = {ToleranceCheck(0.02), ToleranceCheck(0.02)};
   bool ok[2] = {true, true};
   const std::vector<double>* es[2] = {&c.study.fig4_soft_e, &c.study.fig4_hard_e};
   const char* models[2] = {"soft", "hard"};
@@ -422,6 +514,7 @@ FigureReport figure4(const Context& c) {
       table.add(models[m], {e, ratio, err, y.mean, y.err});
       const double dev = ratio / (0.5 * (1.0 + e)) - 1.0;
       worst[m] = std::max(worst[m], std::abs(dev));
+      if (e < 1.0) checks[m].add(dev, err / (0.5 * (1.0 + e)));
       if (e < 1.0) evidence[m] += fmt::format("e = {:.2f}: {:.4f} ± {:.4f} ({}); ", e, ratio, err, pct(dev));
     }
   }
@@ -448,9 +541,10 @@ FigureReport figure4(const Context& c) {
       "time units (rescaled every 0.1).",
       c.study.fig4_soft_time, c.study.fig4_hard_time);
   for (int m = 0; m < 2; ++m) {
-    r.findings.push_back({fmt::format("{} spheres: y(e)/y(1) within 2 % of (1 + e)/2 for e = 0.8..1.0", models[m]),
-                          evidence[m] + fmt::format("largest deviation {:.2f} %", 100.0 * worst[m]),
-                          ok[m] && worst[m] <= 0.02 ? Verdict::reproduced : Verdict::not_reproduced});
+    r.findings.push_back(
+        {fmt::format("{} spheres: y(e)/y(1) within 2 % of (1 + e)/2 for e = 0.8..1.0", models[m]),
+         evidence[m] + fmt::format("largest deviation {:.2f} %; ", 100.0 * worst[m]) + checks[m].summary(),
+         ok[m] ? checks[m].verdict() : Verdict::not_reproduced});
   }
   return r;
 }
@@ -465,6 +559,7 @@ FigureReport figure_series(const Context& c, int number, const std::vector<doubl
   std::string evidence[2];
   double worst_drop = 0.0;    // rescaling, the largest significant fall of y at phi >= 0.54
   double worst_change = 0.0;  // random acceleration, the largest |change|
+  ToleranceCheck hold(0.03);
   bool complete = true;
   const char* drivers[2] = {"rescale", "random_acceleration"};
   for (int d = 0; d < 2; ++d) {
@@ -486,21 +581,22 @@ FigureReport figure_series(const Context& c, int number, const std::vector<doubl
         continue;
       }
       const CsvTable ts(dir / "timeseries.csv");
-      const auto& t = ts.column("t");
-      const auto& y = ts.column("y");
       const std::string series = fmt::format("{}_phi={}", drivers[d], p2(phi));
-      for (std::size_t k = 1; k < t.size(); k += 2) table.add(series, {t[k], y[k]});
+      for (const auto& [tt, yy] : smoothed(ts)) table.add(series, {tt, yy});
       Curve curve = line_curve(file, series, "phi = " + p2(phi), color++);
       p.curves.push_back(curve);
-      const auto early = window_mean(ts, 0.3 * total, 0.5 * total);
-      const auto late = window_mean(ts, 0.8 * total, total);
+      const auto early = window_mean(ts, plateau_begin * total, plateau_end * total);
+      const auto late = window_mean(ts, end_begin * total, total);
       if (!early.ok() || !late.ok()) continue;
       const double change = late.mean / early.mean - 1.0;
       const double sigma = std::hypot(late.err, early.err) / early.mean;
       evidence[d] += fmt::format("phi = {:.2f}: y {:.2f} -> {:.2f} ({}, {:.1f} sigma); ", phi, early.mean, late.mean,
                                  pct(change), change / sigma);
       if (d == 0 && phi >= 0.54 && change < 0.0 && -change > 3.0 * sigma) worst_drop = std::max(worst_drop, -change);
-      if (d == 1) worst_change = std::max(worst_change, std::abs(change));
+      if (d == 1) {
+        worst_change = std::max(worst_change, std::abs(change));
+        hold.add(change, sigma);
+      }
     }
     panels.push_back(std::move(p));
   }
@@ -513,8 +609,8 @@ FigureReport figure_series(const Context& c, int number, const std::vector<doubl
   r.conditions = fmt::format(
       "e = 0.9, K = 7e4, T = 1, N = 500, {} start; {} time units; the amplitude of the random "
       "acceleration is tuned during the first {} and then held. Plateau window t in [{:.0f}, "
-      "{:.0f}], end window [{:.0f}, {:.0f}].",
-      init, total, 0.25 * total, 0.3 * total, 0.5 * total, 0.8 * total, total);
+      "{:.0f}], end window [{:.0f}, {:.0f}]; curves averaged over one time unit.",
+      init, total, 0.25 * total, plateau_begin * total, plateau_end * total, end_begin * total, total);
   r.findings.push_back(
       {"with rescaling, dense inelastic systems (phi >= 0.54) leave their plateau: y falls",
        evidence[0] + (worst_drop > 0.0 ? fmt::format("largest significant fall {:.1f} %", 100.0 * worst_drop)
@@ -523,8 +619,8 @@ FigureReport figure_series(const Context& c, int number, const std::vector<doubl
        : complete && worst_drop > 0.0 ? Verdict::partly
                                       : Verdict::not_reproduced});
   r.findings.push_back({"with random acceleration y holds its plateau",
-                        evidence[1] + fmt::format("largest |change| {:.1f} %", 100.0 * worst_change),
-                        complete && worst_change < 0.03 ? Verdict::reproduced : Verdict::not_reproduced});
+                        evidence[1] + fmt::format("largest |change| {:.1f} %; ", 100.0 * worst_change) + hold.summary(),
+                        complete ? hold.verdict() : Verdict::not_reproduced});
   if (worst_drop < 0.05) {
     r.note =
         "Within this run length and N = 500 the rescaled systems did not leave their plateau as far as the "
@@ -625,21 +721,19 @@ FigureReport figure8(const Context& c) {
             "",
             "bottom right",
             {}};
-    const auto hard = c.results.get("fig08/hard_e=" + p2(e));
+    const auto hard = plateau(c, "fig08/hard_e=" + p2(e));
     int color = 1;
     for (const double k : ks) {
       const std::string name = fmt::format("fig08/e={}_K={:.0f}", p2(e), k);
       const auto dir = c.results.dir(name);
-      const auto y = c.results.get(name);
-      if (dir.empty() || !hard.ok()) {
+      const auto y = plateau(c, name);
+      if (dir.empty() || !hard.ok() || !y.ok()) {
         below_ok = reach_ok = false;
         continue;
       }
       const CsvTable ts(dir / "timeseries.csv");
-      const auto& t = ts.column("t");
-      const auto& yt = ts.column("y");
       const std::string series = fmt::format("e={}_K={:.0f}", p2(e), k);
-      for (std::size_t s = 1; s < t.size(); s += 2) table.add(series, {t[s], yt[s]});
+      for (const auto& [tt, yy] : smoothed(ts)) table.add(series, {tt, yy});
       p.curves.push_back(line_curve(file, series, fmt::format("K = {:.0e}", k), color++));
       const double dev = y.mean / hard.mean - 1.0;
       const std::string text =
@@ -665,9 +759,10 @@ FigureReport figure8(const Context& c) {
   r.number = 8;
   r.title = "y(t) for four spring stiffnesses";
   r.conditions = fmt::format(
-      "phi = 0.54, random start, rescaling, T = 1, dt = 1e-4, {} time units; y averaged after "
-      "t = {}; hard spheres at the same phi, start and driver for comparison.",
-      c.study.series_time, 0.25 * c.study.series_time);
+      "phi = 0.54, random start, rescaling, T = 1, dt = 1e-4, {} time units; the plateau is "
+      "the mean over t in [{:.0f}, {:.0f}]; hard spheres at the same phi, start and driver for "
+      "comparison; curves averaged over one time unit.",
+      c.study.series_time, plateau_begin * c.study.series_time, plateau_end * c.study.series_time);
   r.findings.push_back({"K = 700 and 7 000 stay below the hard-sphere plateau (criterion: more than 5 % below)", below,
                         below_ok ? Verdict::reproduced : Verdict::not_reproduced});
   r.findings.push_back({"K = 7e4 and 7e5 reach the hard-sphere value within a few percent (criterion: 5 %)", reach,
@@ -683,10 +778,10 @@ FigureReport figure9(const Context& c) {
   std::string evidence;
   for (const double e : {0.9, 1.0}) {
     for (const double k : {700.0, 7000.0, 70000.0, 700000.0}) {
-      const auto y = c.results.get(fmt::format("fig08/e={}_K={:.0f}", p2(e), k));
+      const auto y = plateau(c, fmt::format("fig08/e={}_K={:.0f}", p2(e), k));
       if (y.ok()) table.add(fmt::format("e={}", p2(e)), {k, y.mean, y.err});
     }
-    const auto hard = c.results.get("fig08/hard_e=" + p2(e));
+    const auto hard = plateau(c, "fig08/hard_e=" + p2(e));
     const double ma = eq30("ma_ahmadi", 0.54, e);
     const double cs = eq30("carnahan_starling", 0.54, e);
     for (const double k : {300.0, 3.0e6}) {
@@ -694,7 +789,7 @@ FigureReport figure9(const Context& c) {
       theory.add(fmt::format("CS_e={}", p2(e)), {k, cs});
       if (hard.ok()) theory.add(fmt::format("hard_e={}", p2(e)), {k, hard.mean});
     }
-    const auto stiff = c.results.get(fmt::format("fig08/e={}_K=700000", p2(e)));
+    const auto stiff = plateau(c, fmt::format("fig08/e={}_K=700000", p2(e)));
     evidence += fmt::format("e = {:.1f}: K = 7e5 y = {}; eq 30 MA {:.2f}, CS {:.2f}; hard spheres {}; ", e,
                             pm(stiff, 2), ma, cs, pm(hard, 2));
   }
@@ -760,10 +855,10 @@ FigureReport figure10(const Context& c) {
       }
     }
     cs_text += fmt::format("e = {:.2f}: largest |y/y_CS - 1| for phi <= 0.5 {:.1f} %; ", e, 100.0 * worst_cs);
-    for (int k = 1; k <= 62; ++k) {
+    for (int k = 1; k <= 60; ++k) {
       const double phi = 0.01 * k;
       theory.add("MA_" + series, {phi, eq30("ma_ahmadi", phi, e)});
-      if (phi <= 0.6) theory.add("CS_" + series, {phi, eq30("carnahan_starling", phi, e)});
+      theory.add("CS_" + series, {phi, eq30("carnahan_starling", phi, e)});
     }
     p.curves.push_back(points_curve(file, series, "e = " + p2(e), color));
     p.curves.push_back(line_curve(theory_file, "MA_" + series, "", color));
@@ -800,6 +895,7 @@ FigureReport figure11(const Context& c) {
   std::string evidence;
   double worst = 0.0;
   bool complete = true;
+  ToleranceCheck check(0.03);
   for (const double phi : c.study.phis) {
     const auto base = c.results.get(fmt::format("fig10/e=1.00_phi={}", p2(phi)));
     if (base.ok()) table.add("A=0", {phi, base.mean, base.err});
@@ -810,13 +906,14 @@ FigureReport figure11(const Context& c) {
         continue;
       }
       table.add(fmt::format("A={:.0e}", a), {phi, y.mean, y.err});
-      worst = std::max(worst, std::abs(y.mean / base.mean - 1.0));
-      if (a > 1e-11) {
-        evidence += fmt::format("phi = {:.2f}: y(A = 3e-10) / y(A = 0) - 1 = {}; ", phi, pct(y.mean / base.mean - 1.0));
-      }
+      const double change = y.mean / base.mean - 1.0;
+      const double sigma = std::hypot(y.err / base.mean, base.err * y.mean / (base.mean * base.mean));
+      worst = std::max(worst, std::abs(change));
+      check.add(change, sigma);
+      evidence += fmt::format("phi = {:.2f}, A = {:.0e}: {} ± {:.1f} %; ", phi, a, pct(change), 100.0 * sigma);
     }
   }
-  for (int k = 1; k <= 62; ++k) theory.add("MA", {0.01 * k, eq30("ma_ahmadi", 0.01 * k, 1.0)});
+  for (int k = 1; k <= 60; ++k) theory.add("MA", {0.01 * k, eq30("ma_ahmadi", 0.01 * k, 1.0)});
   table.write(c.dir / file);
   theory.write(c.dir / theory_file);
   Panel p{
@@ -832,8 +929,8 @@ FigureReport figure11(const Context& c) {
       "from Fig. 10 (same start and seed); {} + {} time units.",
       c.study.equilibration, c.study.time);
   r.findings.push_back({"the two Hamaker constants change y only slightly (criterion: within 3 % of A = 0)",
-                        evidence + fmt::format("largest |y(A)/y(0) - 1| over both A: {:.2f} %", 100.0 * worst),
-                        complete && worst < 0.03 ? Verdict::reproduced : Verdict::not_reproduced});
+                        evidence + fmt::format("largest |y(A)/y(0) - 1| {:.2f} %; ", 100.0 * worst) + check.summary(),
+                        complete ? check.verdict() : Verdict::not_reproduced});
   return r;
 }
 

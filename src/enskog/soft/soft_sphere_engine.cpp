@@ -162,4 +162,24 @@ void SoftSphereEngine::synchronize() {
   pending_scale_ = 1.0;
 }
 
+void SoftSphereEngine::save_state(CheckpointWriter& out) const {
+  out.tag("soft_engine");
+  neighbors_.save_state(out);
+  out.put(pair_sums_);
+  out.put(kinetic_energy_);
+  out.put(needs_rebuild_);
+  out.put(steps_);
+}
+
+void SoftSphereEngine::restore_state(CheckpointReader& in) {
+  in.expect_tag("soft_engine");
+  neighbors_.restore_state(in, system_.size());
+  in.get(pair_sums_);
+  in.get(kinetic_energy_);
+  in.get(needs_rebuild_);
+  in.get(steps_);
+  kick_pending_ = false;  // advance() always ends synchronised
+  pending_scale_ = 1.0;
+}
+
 }  // namespace enskog

@@ -40,6 +40,11 @@ class SoftSphereEngine {
   [[nodiscard]] const PairSums& pair_sums() const { return pair_sums_; }
   [[nodiscard]] std::uint64_t steps() const { return steps_; }
   [[nodiscard]] const VerletList& neighbors() const { return neighbors_; }
+  // The engine's own state between two advance() calls (the System's particles, forces
+  // included, are saved by the caller), for checkpoints: an engine built on the restored
+  // System and given this continues bit for bit as the one that saved it.
+  void save_state(CheckpointWriter& out) const;
+  void restore_state(CheckpointReader& in);
 
  private:
   void one_step();

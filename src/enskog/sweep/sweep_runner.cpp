@@ -17,6 +17,7 @@
 #include <sstream>
 #include <thread>
 
+#include "enskog/app/run_checkpoint.hpp"
 #include "enskog/app/run_simulation.hpp"
 #include "enskog/core/error.hpp"
 #include "enskog/core/version.hpp"
@@ -128,6 +129,17 @@ nlohmann::json lookup(const nlohmann::json& j, std::initializer_list<const char*
     node = &(*node)[key];
   }
   return *node;
+}
+
+// Whether dir holds an intact checkpoint of this config (of this version).
+bool resumable(const std::filesystem::path& dir, const RunConfig& config) {
+  if (!resume_possible(dir)) return false;
+  try {
+    (void)open_run_checkpoint(dir, config);
+    return true;
+  } catch (const Error&) {
+    return false;
+  }
 }
 
 }  // namespace
@@ -287,6 +299,9 @@ SweepResult run_sweep(const SweepSpec& spec, const SweepOptions& options) {
         RunOptions run_options;
         run_options.out_dir = o.dir;
         run_options.force = true;  // the point's own directory: an unfinished run is redone
+        // An interrupted point continues from its checkpoint (the result is the same as
+        // an uninterrupted run); one that cannot be resumed starts again.
+        run_options.resume = resumable(o.dir, o.point->config);
         summary = run_simulation(o.point->config, run_options);
       } catch (const std::exception& e) {
         error = e.what();

@@ -1,0 +1,306 @@
+// `enskog run` checkpoints end to end: a run killed with SIGKILL after a checkpoint and
+// continued with --resume writes the same timeseries.csv byte for byte, and the same
+// summary.json apart from its performance block, as an uninterrupted run (soft spheres
+// with rescaling, with tuned random acceleration, with cohesion; hard spheres); SIGTERM
+// writes a checkpoint and exits 143; a damaged checkpoint or one of another config is
+// refused with exit 2 and a message that says which.
+#include <fcntl.h>
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+extern char** environ;
+
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string read(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+fs::path test_dir(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("enskog_ckpt_" + name + "_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+// Runs enskog with args (no shell), output to dir/log; returns the exit status.
+int run(const std::vector<std::string>& args, const fs::path& log, std::string* output = nullptr) {
+  std::string command = std::string(ENSKOG_BINARY);
+  for (const auto& a : args) command += " '" + a + "'";
+  const int status = std::system((command + " > '" + log.string() + "' 2>&1").c_str());
+  if (output != nullptr) *output = read(log);
+  return WEXITSTATUS(status);
+}
+
+pid_t spawn(const std::vector<std::string>& args, const fs::path& log) {
+  std::vector<std::string> all{ENSKOG_BINARY};
+  all.insert(all.end(), args.begin(), args.end());
+  std::vector<char*> argv;
+  for (auto& a : all) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_adddup2(&actions, STDOUT_FILENO, STDERR_FILENO);
+  pid_t pid = 0;
+  const int rc = ::posix_spawn(&pid, ENSKOG_BINARY, &actions, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  return rc == 0 ? pid : -1;
+}
+
+bool wait_for(const fs::path& file, pid_t pid) {
+  for (int i = 0; i < 20000; ++i) {
+    if (fs::exists(file)) return true;
+    int status = 0;
+    if (::waitpid(pid, &status, WNOHANG) == pid) return false;  // ended first
+    std::this_thread::sleep_for(std::chrono::microseconds(500));
+  }
+  return false;
+}
+
+std::string summary_without_performance(const fs::path& dir) {
+  auto summary = nlohmann::json::parse(read(dir / "summary.json"));
+  summary.erase("performance");
+  return summary.dump(1);
+}
+
+void expect_same_output(const fs::path& a, const fs::path& b) {
+  ASSERT_TRUE(fs::exists(b / "summary.json"));
+  EXPECT_EQ(read(a / "timeseries.csv"), read(b / "timeseries.csv"));
+  EXPECT_EQ(summary_without_performance(a), summary_without_performance(b));
+  for (const char* f : {"rdf.csv", "velocity_histograms.csv"}) {
+    EXPECT_EQ(fs::exists(a / f), fs::exists(b / f)) << f;
+    if (fs::exists(a / f)) EXPECT_EQ(read(a / f), read(b / f)) << f;
+  }
+}
+
+// Runs config once through and once killed (SIGKILL) a little after its first
+// checkpoint and resumed, and compares.
+void expect_exact_resume(const std::string& name, const std::string& config_text) {
+  const fs::path dir = test_dir(name);
+  const fs::path config = dir / "run.toml";
+  std::ofstream(config) << config_text;
+  std::string text;
+  ASSERT_EQ(run({"run", config.string(), "--out", (dir / "full").string(), "--quiet"}, dir / "full.log", &text), 0)
+      << text;
+  const fs::path part = dir / "part";
+  const pid_t pid = spawn({"run", config.string(), "--out", part.string(), "--quiet"}, dir / "part.log");
+  ASSERT_GT(pid, 0);
+  ASSERT_TRUE(wait_for(part / "checkpoint.bin", pid)) << "no checkpoint before the run ended";
+  std::this_thread::sleep_for(std::chrono::milliseconds(15));
+  ::kill(pid, SIGKILL);
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  ASSERT_TRUE(WIFSIGNALED(status)) << "the run finished before it could be killed";
+  ASSERT_FALSE(fs::exists(part / "summary.json"));
+  ASSERT_EQ(run({"run", "--resume", part.string(), "--quiet"}, dir / "resume.log", &text), 0) << text;
+  expect_same_output(dir / "full", part);
+  fs::remove_all(dir);
+}
+
+TEST(CheckpointCli, SoftRescaleKilledAndResumedIsIdentical) {
+  expect_exact_resume("soft_rescale", R"(
+[system]
+n_particles = 256
+phi = 0.3
+init = "fcc"
+[contact]
+stiffness = 7.0e4
+restitution = 0.9
+[drive]
+kind = "rescale"
+temperature = 1.0
+[run]
+dt = 1.0e-4
+equilibration_steps = 4000
+steps = 60000
+sample_every = 50
+checkpoint_every = 5000
+[measure]
+histogram_times = [0.2, 3.0, 6.0]
+rdf_every = 5
+)");
+}
+
+TEST(CheckpointCli, SoftTunedRandomAccelerationKilledAndResumedIsIdentical) {
+  expect_exact_resume("soft_random_acceleration", R"(
+[system]
+n_particles = 108
+phi = 0.4
+init = "random"
+[contact]
+stiffness = 7.0e4
+restitution = 0.9
+[drive]
+kind = "random_acceleration"
+temperature = 1.0
+tune_window = 300
+[run]
+dt = 1.0e-4
+equilibration_steps = 12000
+steps = 24000
+sample_every = 50
+seed = 2
+checkpoint_every = 5000
+)");
+}
+
+TEST(CheckpointCli, SoftCohesiveKilledAndResumedIsIdentical) {
+  expect_exact_resume("soft_cohesive", R"(
+[system]
+n_particles = 256
+phi = 0.3
+init = "random"
+[contact]
+stiffness = 7.0e4
+restitution = 1.0
+hamaker = 3.0e-10
+z0 = 8.0e-6
+cohesion_range = 0.2
+[drive]
+kind = "rescale"
+temperature = 1.0
+[run]
+dt = 1.0e-4
+equilibration_steps = 2000
+steps = 40000
+sample_every = 50
+seed = 3
+checkpoint_every = 5000
+)");
+}
+
+const char* hard_config = R"(
+[system]
+model = "hard"
+n_particles = 256
+phi = 0.3
+init = "fcc"
+[contact]
+restitution = 0.9
+[drive]
+kind = "rescale"
+temperature = 1.0
+interval = 0.1
+[run]
+equilibration_time = 10.0
+time = 300.0
+sample_interval = 0.5
+checkpoint_interval = 20.0
+[measure]
+histogram_times = [5.0, 100.0]
+)";
+
+TEST(CheckpointCli, HardRescaleKilledAndResumedIsIdentical) { expect_exact_resume("hard_rescale", hard_config); }
+
+// A short complete run, for the refusals.
+fs::path finished_run(const fs::path& dir, const std::string& name, const std::string& phi) {
+  const fs::path config = dir / (name + ".toml");
+  std::ofstream(config) << "[system]\nn_particles = 108\nphi = " << phi
+                        << "\n[run]\nequilibration_steps = 0\nsteps = 2000\nsample_every = 100\n";
+  const fs::path out = dir / name;
+  EXPECT_EQ(run({"run", config.string(), "--out", out.string(), "--quiet"}, dir / (name + ".log")), 0);
+  return out;
+}
+
+TEST(CheckpointCli, RefusesADamagedCheckpoint) {
+  const fs::path dir = test_dir("damaged");
+  const fs::path out = finished_run(dir, "a", "0.3");
+  const fs::path file = out / "checkpoint.bin";
+  std::string bytes = read(file);
+  ASSERT_GT(bytes.size(), 1000U);
+  bytes[bytes.size() / 2] ^= 0x01;
+  std::ofstream(file, std::ios::binary) << bytes;
+  std::string text;
+  EXPECT_EQ(run({"run", "--resume", out.string()}, dir / "log", &text), 2);
+  EXPECT_NE(text.find("corrupted: checksum mismatch"), std::string::npos) << text;
+  std::ofstream(file, std::ios::binary) << bytes.substr(0, 100);
+  EXPECT_EQ(run({"run", "--resume", out.string()}, dir / "log", &text), 2);
+  EXPECT_NE(text.find("corrupted"), std::string::npos) << text;
+  fs::remove(file);
+  EXPECT_EQ(run({"run", "--resume", out.string()}, dir / "log", &text), 2);
+  EXPECT_NE(text.find("no checkpoint"), std::string::npos) << text;
+  fs::remove_all(dir);
+}
+
+TEST(CheckpointCli, RefusesACheckpointOfAnotherConfig) {
+  const fs::path dir = test_dir("other_config");
+  const fs::path a = finished_run(dir, "a", "0.3");
+  const fs::path b = finished_run(dir, "b", "0.2");
+  std::string text;
+  // Another config file given for the directory.
+  EXPECT_EQ(run({"run", (dir / "b.toml").string(), "--resume", a.string()}, dir / "log", &text), 2);
+  EXPECT_NE(text.find("another config"), std::string::npos) << text;
+  EXPECT_NE(text.find("system.phi"), std::string::npos) << text;
+  // Another run's checkpoint copied into the directory.
+  fs::copy_file(a / "checkpoint.bin", b / "checkpoint.bin", fs::copy_options::overwrite_existing);
+  EXPECT_EQ(run({"run", "--resume", b.string()}, dir / "log", &text), 2);
+  EXPECT_NE(text.find("another config"), std::string::npos) << text;
+  // The same config with other checkpoint settings is accepted.
+  EXPECT_EQ(run({"run", (dir / "a.toml").string(), "--set", "run.checkpoint_seconds=5", "--resume", a.string()},
+                dir / "log", &text),
+            0)
+      << text;
+  fs::remove_all(dir);
+}
+
+TEST(CheckpointCli, SigtermWritesACheckpointAndTheResumeCompletesIdentically) {
+  const fs::path dir = test_dir("sigterm");
+  const fs::path config = dir / "run.toml";
+  std::ofstream(config) << hard_config;
+  std::string text;
+  ASSERT_EQ(run({"run", config.string(), "--out", (dir / "full").string(), "--quiet"}, dir / "full.log", &text), 0)
+      << text;
+  const fs::path part = dir / "part";
+  const pid_t pid =
+      spawn({"run", config.string(), "--set", "run.checkpoint_interval=0", "--out", part.string(), "--quiet"},
+            dir / "part.log");
+  ASSERT_GT(pid, 0);
+  ASSERT_TRUE(wait_for(part / "timeseries.csv", pid));
+  std::this_thread::sleep_for(std::chrono::milliseconds(30));
+  ::kill(pid, SIGTERM);
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  ASSERT_TRUE(WIFEXITED(status)) << "the run did not exit by itself";
+  EXPECT_EQ(WEXITSTATUS(status), 143);
+  const std::string log = read(dir / "part.log");
+  EXPECT_NE(log.find("enskog run --resume " + part.string()), std::string::npos) << log;
+  ASSERT_TRUE(fs::exists(part / "checkpoint.bin"));
+  ASSERT_FALSE(fs::exists(part / "summary.json"));
+  // Rows written after the checkpoint (here: made up) are cut off on resume.
+  std::ofstream(part / "timeseries.csv", std::ios::app) << "999.0,1,1,1,1\n";
+  ASSERT_EQ(run({"run", config.string(), "--set", "run.checkpoint_interval=0", "--resume", part.string(), "--quiet"},
+                dir / "resume.log", &text),
+            0)
+      << text;
+  EXPECT_EQ(read(dir / "full" / "timeseries.csv"), read(part / "timeseries.csv"));
+  // The summaries differ only in performance and in the checkpoint setting they record.
+  auto a = nlohmann::json::parse(read(dir / "full" / "summary.json"));
+  auto b = nlohmann::json::parse(read(part / "summary.json"));
+  for (auto* s : {&a, &b}) {
+    s->erase("performance");
+    (*s)["parameters"]["run"].erase("checkpoint_interval");
+  }
+  EXPECT_EQ(a.dump(1), b.dump(1));
+  fs::remove_all(dir);
+}
+
+}  // namespace
