@@ -8,10 +8,22 @@ function(enskog_test_suite name label)
   target_link_libraries(${name} PRIVATE enskog_lib GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE ENSKOG_REFERENCE_DIR="${CMAKE_SOURCE_DIR}/reference"
                                              ENSKOG_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
-                                             ENSKOG_BINARY="$<TARGET_FILE:enskog>")
-  gtest_discover_tests(${name} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60)
+                                             ENSKOG_BINARY="$<TARGET_FILE:enskog>"
+                                             ENSKOG_BUILD_DIR="${CMAKE_BINARY_DIR}")
+  gtest_discover_tests(${name} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60 ${ARGN})
 endfunction()
 
 enskog_test_suite(enskog_unit_tests unit)
 enskog_test_suite(enskog_physics_tests physics)
+# Validation: the quick reproduction of the paper, run once as a fixture (about 10 minutes
+# on 2 cores, alone: RUN_SERIAL), then tests that read its output.
+set(ENSKOG_VALIDATION_DIR ${CMAKE_BINARY_DIR}/validation)
+add_test(NAME validation.reproduce_ye2005_quick
+         COMMAND sh -c "rm -rf '${ENSKOG_VALIDATION_DIR}/ye2005-quick' && mkdir -p '${ENSKOG_VALIDATION_DIR}' && \
+'$<TARGET_FILE:enskog>' reproduce ye2005 --quick --quiet --out '${ENSKOG_VALIDATION_DIR}/ye2005-quick' \
+> '${ENSKOG_VALIDATION_DIR}/log.txt' 2>&1")
+set_tests_properties(validation.reproduce_ye2005_quick PROPERTIES LABELS validation FIXTURES_SETUP ye2005_quick
+                                                                  TIMEOUT 1800 RUN_SERIAL TRUE)
+enskog_test_suite(enskog_validation_tests validation FIXTURES_REQUIRED ye2005_quick)
+add_dependencies(enskog_validation_tests enskog)
 add_dependencies(enskog_unit_tests enskog)

@@ -621,6 +621,11 @@ FigureReport figure_series(const Context& c, int number, const std::vector<doubl
   r.findings.push_back({"with random acceleration y holds its plateau",
                         evidence[1] + fmt::format("largest |change| {:.1f} %; ", 100.0 * worst_change) + hold.summary(),
                         complete ? hold.verdict() : Verdict::not_reproduced});
+  if (number == 7 && worst_change >= 0.03) {
+    r.note = "The random-acceleration run at phi = 0.60 from a random start drifts down slowly and steadily (no "
+             "collapse, T held): most likely structural relaxation of the dense random packing, which sits above the "
+             "freezing point (0.494); the rescaled runs instead lose nearly all of y.";
+  }
   if (worst_drop < 0.05) {
     r.note =
         "Within this run length and N = 500 the rescaled systems did not leave their plateau as far as the "
@@ -884,6 +889,33 @@ FigureReport figure10(const Context& c) {
                         dense_count > 0 && ma_better == dense_count       ? Verdict::reproduced
                         : ma_better * 2 >= dense_count && dense_count > 0 ? Verdict::partly
                                                                           : Verdict::not_reproduced});
+  // Rescaled inelastic points whose y drifts down during the measurement: the same
+  // breakdown of rescaling as in Figs 5 and 7, which random acceleration does not show.
+  std::string drifting;
+  for (const double e : c.study.fig10_e) {
+    for (const double phi : c.study.phis) {
+      if (e >= 1.0 || fig10_driver(phi, e) != "rescale") continue;
+      const auto dir = c.results.dir(fmt::format("fig10/e={}_phi={}", p2(e), p2(phi)));
+      if (dir.empty()) continue;
+      const CsvTable ts(dir / "timeseries.csv");
+      const double t_end = ts.column("t").back();
+      const double t0 = c.study.equilibration;
+      const auto first = window_mean(ts, t0, t0 + 0.25 * (t_end - t0));
+      const auto last = window_mean(ts, t_end - 0.25 * (t_end - t0), t_end);
+      if (!first.ok() || !last.ok()) continue;
+      const double change = last.mean / first.mean - 1.0;
+      if (-change > 3.0 * std::hypot(first.err, last.err) / first.mean) {
+        drifting += fmt::format("e = {:.2f}, phi = {:.2f}: {}; ", e, phi, pct(change));
+      }
+    }
+  }
+  if (!drifting.empty()) {
+    r.note = "With rescaling, these inelastic points drift down during the measurement (last quarter against the "
+             "first, more than 3 standard errors): " +
+             drifting +
+             "the breakdown of rescaling of Figs 5 and 7 (energy going into a collective flow), which lowers their "
+             "y below eq 30; the random-acceleration points (phi >= 0.45) stay on it.";
+  }
   return r;
 }
 

@@ -1,0 +1,214 @@
+// The quick reproduction of Ye, van der Hoef & Kuipers (2005) end to end:
+// `enskog reproduce ye2005 --quick` finishes within 15 minutes on 2 cores and writes
+// every figure, data table, the closure and the report; and the measured data show
+// what the paper finds (issue 4's list), checked here from data/*.csv against the
+// reference tables, independently of the report's own verdicts.
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <vector>
+
+#include "../test_support.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string read(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// A long-format data table: series -> rows of numbers.
+std::map<std::string, std::vector<std::vector<double>>> read_series(const fs::path& p) {
+  std::map<std::string, std::vector<std::vector<double>>> out;
+  std::ifstream in(p);
+  std::string line;
+  std::getline(in, line);
+  while (std::getline(in, line)) {
+    std::stringstream row(line);
+    std::string series;
+    std::getline(row, series, ',');
+    std::vector<double> values;
+    for (std::string cell; std::getline(row, cell, ',');) values.push_back(cell.empty() ? NAN : std::stod(cell));
+    out[series].push_back(values);
+  }
+  return out;
+}
+
+// The value in column `col` of the row whose first column is x (to 1e-9), or NaN.
+double at(const std::vector<std::vector<double>>& rows, double x, std::size_t col) {
+  for (const auto& r : rows) {
+    if (std::abs(r[0] - x) < 1e-9) return r[col];
+  }
+  return NAN;
+}
+
+// The mean of y over rows with t in [t0, t1] of a (t, y) series.
+double window(const std::vector<std::vector<double>>& rows, double t0, double t1) {
+  double sum = 0.0;
+  int n = 0;
+  for (const auto& r : rows) {
+    if (r[0] >= t0 && r[0] <= t1) {
+      sum += r[1];
+      ++n;
+    }
+  }
+  return n > 0 ? sum / n : NAN;
+}
+
+// The reproduction itself runs once, as the CTest fixture `ye2005_quick`
+// (tests/CMakeLists.txt: a fresh `enskog reproduce ye2005 --quick` into this directory);
+// every test here reads its output.
+class QuickReproduction : public ::testing::Test {
+ protected:
+  const fs::path dir_ = fs::path(ENSKOG_BUILD_DIR) / "validation" / "ye2005-quick";
+};
+
+TEST_F(QuickReproduction, FinishesWithin15MinutesAndWritesEverything) {
+  const std::string report = read(dir_ / "report.md");
+  ASSERT_FALSE(report.empty()) << "no report: see " << (fs::path(ENSKOG_BUILD_DIR) / "validation" / "log.txt");
+  // A fresh run (nothing finished before) of all points, none failed, within 15 minutes.
+  EXPECT_NE(report.find("; 0 points finished before this invocation"), std::string::npos);
+  EXPECT_NE(report.find("| simulation points | 96 (0 failed) |"), std::string::npos);
+  const auto at_wall = report.find("| wall time | ");
+  ASSERT_NE(at_wall, std::string::npos);
+  EXPECT_LT(std::stod(report.substr(at_wall + 13)), 900.0);
+  for (int k = 1; k <= 13; ++k) {
+    char stem[8];
+    std::snprintf(stem, sizeof stem, "fig%02d", k);
+    EXPECT_GT(fs::file_size(dir_ / (std::string(stem) + ".png")), 5000U) << stem;
+    EXPECT_NE(read(dir_ / (std::string(stem) + ".svg")).find("<svg"), std::string::npos) << stem;
+    EXPECT_TRUE(fs::exists(dir_ / "data" / (std::string(stem) + ".csv"))) << stem;
+    EXPECT_NE(read(dir_ / "report.md").find("## Fig. " + std::to_string(k) + ":"), std::string::npos) << k;
+  }
+  const std::string html = read(dir_ / "report.html");
+  std::size_t svgs = 0;
+  for (auto p = html.find("<svg"); p != std::string::npos; p = html.find("<svg", p + 1)) ++svgs;
+  EXPECT_EQ(svgs, 13U);
+  EXPECT_TRUE(fs::exists(dir_ / "runs" / "results.csv"));
+}
+
+TEST_F(QuickReproduction, Fig3SoftAndHardOnCarnahanStarlingThenOnTheSolidBranch) {
+  const enskog::testing::ReferenceTable fluid("eos_fluid.csv");
+  const enskog::testing::ReferenceTable solid("eos_solid_speedy.csv");
+  auto data = read_series(dir_ / "data" / "fig03.csv");
+  for (const double phi : {0.1, 0.2, 0.3, 0.4, 0.45}) {
+    const double cs = fluid.lookup("phi", phi, "y_CS");
+    EXPECT_NEAR(at(data["soft"], phi, 1) / cs, 1.0, 0.02) << phi;
+    EXPECT_NEAR(at(data["hard"], phi, 1) / cs, 1.0, 0.02) << phi;
+  }
+  for (const double phi : {0.55, 0.6}) {
+    const double y_solid = solid.lookup("phi", phi, "y");
+    EXPECT_NEAR(at(data["hard"], phi, 1) / y_solid, 1.0, 0.02) << phi;
+    EXPECT_NEAR(at(data["soft"], phi, 1) / y_solid, 1.0, 0.05) << phi;
+  }
+  // The transition: the FCC start at 0.55 sits far below the fluid branch.
+  const double cs_055 = (4 * 0.55 - 2 * 0.55 * 0.55) / std::pow(0.45, 3);
+  EXPECT_LT(at(data["soft"], 0.55, 1), 0.8 * cs_055);
+  EXPECT_LT(at(data["hard"], 0.55, 1), 0.8 * cs_055);
+}
+
+TEST_F(QuickReproduction, Fig4RatioFollowsOnePlusEOverTwo) {
+  auto data = read_series(dir_ / "data" / "fig04.csv");
+  std::size_t checked = 0;
+  for (const char* model : {"soft", "hard"}) {
+    for (const auto& row : data[model]) {
+      EXPECT_NEAR(row[1] / (0.5 * (1.0 + row[0])), 1.0, 0.02) << model << " e = " << row[0];
+      ++checked;
+    }
+  }
+  EXPECT_GE(checked, 8U);
+}
+
+TEST_F(QuickReproduction, Figs5And7RescalingLeavesThePlateauRandomAccelerationHoldsIt) {
+  // "Holds": y at the end within 10 % of its plateau; "leaves": rescaled dense systems
+  // lose more than half of y (the energy goes into a collective flow).
+  for (const auto& [fig, phis] :
+       std::vector<std::pair<std::string, std::vector<double>>>{{"fig05", {0.40, 0.45, 0.55, 0.60}}, {"fig07", {0.54, 0.60}}}) {
+    auto data = read_series(dir_ / "data" / (fig + ".csv"));
+    bool fell = false;
+    for (const double phi : phis) {
+      char name[64];
+      std::snprintf(name, sizeof name, "random_acceleration_phi=%.2f", phi);
+      const double plateau = window(data[name], 12.0, 48.0);
+      EXPECT_NEAR(window(data[name], 102.0, 120.0) / plateau, 1.0, 0.10) << fig << " " << name;
+      std::snprintf(name, sizeof name, "rescale_phi=%.2f", phi);
+      if (window(data[name], 102.0, 120.0) < 0.5 * window(data[name], 12.0, 48.0)) fell = true;
+    }
+    EXPECT_TRUE(fell) << fig;
+  }
+  // Fig 6: the distribution narrows (its peak rises above the Maxwellian) by t = 35.
+  auto hist = read_series(dir_ / "data" / "fig06.csv");
+  double peak = 0.0;
+  double maxwell = 0.0;
+  for (const auto& r : hist["t=35"]) {
+    if (std::abs(r[0]) < 0.25) {
+      peak = std::max(peak, r[1]);
+      maxwell = std::max(maxwell, r[2]);
+    }
+  }
+  EXPECT_GT(peak, 1.05 * maxwell);
+}
+
+TEST_F(QuickReproduction, Figs8And9SoftSpringsStayBelowStiffOnesReachHardSpheres) {
+  auto data = read_series(dir_ / "data" / "fig09.csv");
+  auto theory = read_series(dir_ / "data" / "fig09_theory.csv");
+  for (const char* e : {"0.90", "1.00"}) {
+    const double hard = theory[std::string("hard_e=") + e].at(0).at(1);
+    const auto& soft = data[std::string("e=") + e];
+    EXPECT_LT(at(soft, 700.0, 1), 0.95 * hard) << e;
+    EXPECT_LT(at(soft, 7000.0, 1), 0.95 * hard) << e;
+    EXPECT_NEAR(at(soft, 70000.0, 1) / hard, 1.0, 0.05) << e;
+    EXPECT_NEAR(at(soft, 700000.0, 1) / hard, 1.0, 0.05) << e;
+  }
+}
+
+TEST_F(QuickReproduction, Figs10To13CohesionChangesYSlightlyAndY3GrowsWithPhiAndA) {
+  auto fig10 = read_series(dir_ / "data" / "fig10.csv");
+  EXPECT_EQ(fig10.size(), 4U);
+  for (const auto& [series, rows] : fig10) EXPECT_EQ(rows.size(), 8U) << series;
+  auto fig11 = read_series(dir_ / "data" / "fig11.csv");
+  for (const char* a : {"A=3e-12", "A=3e-10"}) {
+    for (const auto& row : fig11[a]) {
+      const double base = at(fig11["A=0"], row[0], 1);
+      const double sigma = std::hypot(row[2], at(fig11["A=0"], row[0], 2)) / base;
+      EXPECT_LT(std::abs(row[1] / base - 1.0), 0.03 + 2.0 * sigma) << a << " phi = " << row[0];
+    }
+  }
+  std::vector<double> weak;
+  std::vector<double> strong;
+  auto fig12 = read_series(dir_ / "data" / "fig12.csv");
+  auto fig13 = read_series(dir_ / "data" / "fig13.csv");
+  for (const auto& r : fig12["phi^1"]) weak.push_back(r[1]);
+  for (const auto& r : fig13["phi^1"]) strong.push_back(r[1]);
+  ASSERT_EQ(weak.size(), 8U);
+  ASSERT_EQ(strong.size(), 8U);
+  for (std::size_t i = 0; i < weak.size(); ++i) {
+    EXPECT_LT(weak[i], 0.0);
+    EXPECT_GT(std::abs(strong[i]), 50.0 * std::abs(weak[i]));
+    if (i > 0) {
+      EXPECT_GT(std::abs(weak[i]), std::abs(weak[i - 1]));
+      EXPECT_GT(std::abs(strong[i]), std::abs(strong[i - 1]));
+    }
+  }
+  const auto closure = nlohmann::json::parse(read(dir_ / "closure.json"));
+  ASSERT_EQ(closure["closures"].size(), 2U);
+  for (const auto& c : closure["closures"]) {
+    ASSERT_EQ(c["closure"]["coefficients"].size(), 2U);
+    for (const auto& err : c["closure"]["standard_errors"]) EXPECT_GT(err.get<double>(), 0.0);
+    EXPECT_EQ(c["closure"]["powers"], nlohmann::json::array({3.0, 4.0}));
+    EXPECT_EQ(c["linear_fits"].size(), 4U);
+  }
+}
+
+}  // namespace
