@@ -1,6 +1,7 @@
 // `enskog sweep` end to end: every point runs once into its own directory, results.csv
 // has one row per point, a rerun skips finished points, and a sweep killed with SIGKILL
-// part-way finishes on the rerun with the same results as an uninterrupted one.
+// part-way finishes on the rerun with the same results as an uninterrupted one (its
+// unfinished points continue from their checkpoints, written every 10000 steps).
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <spawn.h>
@@ -48,6 +49,7 @@ n_particles = 108
 equilibration_steps = 2000
 steps = )" << steps << R"(
 sample_every = 100
+checkpoint_every = 10000
 [vary]
 phi = [0.1, 0.2, 0.3]
 e = [1.0, 0.9]
@@ -127,6 +129,14 @@ TEST(SweepCli, KilledPartWayTheRerunFinishesWithTheSameResults) {
   std::string text;
   ASSERT_EQ(run("sweep " + file.string() + " --out " + out.string(), &text), 0) << text;
   EXPECT_EQ(without_timing(read(out / "results.csv")), without_timing(read(dir / "whole" / "results.csv")));
+  // Point by point, the time series are the uninterrupted ones, byte for byte.
+  std::size_t compared = 0;
+  for (const auto& entry : fs::directory_iterator(dir / "whole" / "points")) {
+    const auto name = entry.path().filename();
+    EXPECT_EQ(read(out / "points" / name / "timeseries.csv"), read(entry.path() / "timeseries.csv")) << name;
+    ++compared;
+  }
+  EXPECT_EQ(compared, 6U);
 }
 
 TEST(SweepCli, RefusesAForeignDirectoryAndAChangedConfig) {

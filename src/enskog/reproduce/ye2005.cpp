@@ -622,9 +622,10 @@ FigureReport figure_series(const Context& c, int number, const std::vector<doubl
                         evidence[1] + fmt::format("largest |change| {:.1f} %; ", 100.0 * worst_change) + hold.summary(),
                         complete ? hold.verdict() : Verdict::not_reproduced});
   if (number == 7 && worst_change >= 0.03) {
-    r.note = "The random-acceleration run at phi = 0.60 from a random start drifts down slowly and steadily (no "
-             "collapse, T held): most likely structural relaxation of the dense random packing, which sits above the "
-             "freezing point (0.494); the rescaled runs instead lose nearly all of y.";
+    r.note =
+        "The random-acceleration run at phi = 0.60 from a random start drifts down slowly and steadily (no "
+        "collapse, T held): most likely structural relaxation of the dense random packing, which sits above the "
+        "freezing point (0.494); the rescaled runs instead lose nearly all of y.";
   }
   if (worst_drop < 0.05) {
     r.note =
@@ -831,7 +832,7 @@ FigureReport figure10(const Context& c) {
   int dense_count = 0;
   int ma_better = 0;
   int color = 1;
-  Panel p{"y against phi for four e (eq 30: lines MA, dashed CS)",
+  Panel p{"y against phi for four e (eq 30: lines CS, dashed MA, as the paper)",
           "packing fraction phi",
           "y",
           false,
@@ -866,8 +867,8 @@ FigureReport figure10(const Context& c) {
       theory.add("CS_" + series, {phi, eq30("carnahan_starling", phi, e)});
     }
     p.curves.push_back(points_curve(file, series, "e = " + p2(e), color));
-    p.curves.push_back(line_curve(theory_file, "MA_" + series, "", color));
-    p.curves.push_back(line_curve(theory_file, "CS_" + series, "", color++, "dashed"));
+    p.curves.push_back(line_curve(theory_file, "CS_" + series, "", color));
+    p.curves.push_back(line_curve(theory_file, "MA_" + series, "", color++, "dashed"));
   }
   table.write(c.dir / file);
   theory.write(c.dir / theory_file);
@@ -910,11 +911,12 @@ FigureReport figure10(const Context& c) {
     }
   }
   if (!drifting.empty()) {
-    r.note = "With rescaling, these inelastic points drift down during the measurement (last quarter against the "
-             "first, more than 3 standard errors): " +
-             drifting +
-             "the breakdown of rescaling of Figs 5 and 7 (energy going into a collective flow), which lowers their "
-             "y below eq 30; the random-acceleration points (phi >= 0.45) stay on it.";
+    r.note =
+        "With rescaling, these inelastic points drift down during the measurement (last quarter against the "
+        "first, more than 3 standard errors): " +
+        drifting +
+        "the breakdown of rescaling of Figs 5 and 7 (energy going into a collective flow), which lowers their "
+        "y below eq 30; the random-acceleration points (phi >= 0.45) stay on it.";
   }
   return r;
 }
@@ -1038,6 +1040,27 @@ FigureReport figure_cohesion(const Context& c, int number, double hamaker, nlohm
     }
     closure_text += fmt::format("chi2/dof = {:.3g}", fit.reduced_chi_squared);
   }
+  // Beyond the paper: y3 in proportion to the density of pairs at contact, phi g0(phi)
+  // (as y1 = 4 phi g0), one coefficient per g0 closure; fitted where the closure is defined.
+  std::string contact_text;
+  for (const std::string closure : {"carnahan_starling", "ma_ahmadi"}) {
+    std::vector<double> x;
+    std::vector<double> yy;
+    std::vector<double> ee;
+    for (std::size_t i = 0; i < phi.size(); ++i) {
+      x.push_back(phi[i] * theory::contact_value(closure, phi[i]).value);
+      yy.push_back(y3[i]);
+      ee.push_back(err[i]);
+    }
+    if (x.size() < 2) continue;
+    const double one[1] = {1.0};
+    const auto fit = analysis::fit_powers(x, yy, ee, one);
+    auto j = analysis::to_json(fit, "y3", "phi g0");
+    j["g0"] = closure;
+    entry["contact_forms"].push_back(j);
+    contact_text += fmt::format("y3 = C phi g0_{}: C = {:.4g} ± {:.2g}, chi2/dof = {:.3g}; ", closure,
+                                fit.coefficients[0], fit.standard_errors[0], fit.reduced_chi_squared);
+  }
   closures.push_back(entry);
   table.write(c.dir / file);
   fits.write(c.dir / fit_file);
@@ -1061,6 +1084,8 @@ FigureReport figure_cohesion(const Context& c, int number, double hamaker, nlohm
   r.findings.push_back({hamaker < 1e-11 ? "the paper fits y3 = C1 phi^3 - C2 phi^4 (eq 32)"
                                         : "the paper finds y3 close to linear in phi or phi^2",
                         closure_text + "; " + linear_text, Verdict::shown});
+  r.findings.push_back(
+      {"beyond the paper: y3 in proportion to the contact-pair density phi g0(phi)", contact_text, Verdict::shown});
   return r;
 }
 
