@@ -10,7 +10,7 @@ function(enskog_test_suite name label)
                                              ENSKOG_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
                                              ENSKOG_BINARY="$<TARGET_FILE:enskog>"
                                              ENSKOG_BUILD_DIR="${CMAKE_BINARY_DIR}")
-  gtest_discover_tests(${name} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60 ${ARGN})
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${label} ${ARGN})
 endfunction()
 
 enskog_test_suite(enskog_unit_tests unit)
