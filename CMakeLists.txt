@@ -8,6 +8,7 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(ENSKOG_BUILD_TESTS "Build the test suite" ON)
 option(ENSKOG_BUILD_BENCH "Build the benchmarks" ON)
+option(ENSKOG_FUZZ "Build the libFuzzer targets in fuzz/ (clang only; see the fuzz preset)" OFF)
 
 # The hot loops need SSE4 (x86-64-v2, every x86-64 CPU since 2009) to vectorise the soft
 # engine's displacement checks; the hard engine's collision prediction runs 4 spheres at
@@ -54,4 +55,10 @@ if(ENSKOG_BUILD_TESTS)
 endif()
 if(ENSKOG_BUILD_BENCH)
   add_subdirectory(bench)
+endif()
+if(ENSKOG_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "ENSKOG_FUZZ needs clang (libFuzzer): use the fuzz preset")
+  endif()
+  add_subdirectory(fuzz)
 endif()

@@ -11,6 +11,14 @@
 
 namespace enskog::testing {
 
+// The whole content of a file ("" if it cannot be read).
+inline std::string read_text(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
 // A CSV reference table: column name -> values.
 class ReferenceTable {
  public:

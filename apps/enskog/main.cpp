@@ -12,10 +12,22 @@ int main(int argc, char** argv) {
   CLI::App app{"enskog: granular-gas particle simulations turned into kinetic-theory closures"};
   app.set_version_flag("--version", std::string(enskog::version) + " (" + enskog::git_version + ")");
   app.require_subcommand(1);
-  const std::vector<enskog::cli::Action> actions = {enskog::cli::add_run_command(app),
-                                                    enskog::cli::add_theory_command(app),
-                                                    enskog::cli::add_sweep_command(app),
-                                                    enskog::cli::add_reproduce_command(app, argc, argv)};
+  const std::vector<enskog::cli::Action> actions = {
+      enskog::cli::add_run_command(app), enskog::cli::add_theory_command(app), enskog::cli::add_sweep_command(app),
+      enskog::cli::add_reproduce_command(app, argc, argv)};
+  // CLI11 reports an unknown command only as "A subcommand is required": name it.
+  if (argc > 1 && argv[1][0] != '-') {
+    std::string names;
+    bool known = false;
+    for (const CLI::App* sub : app.get_subcommands([](const CLI::App*) { return true; })) {
+      known = known || sub->get_name() == argv[1];
+      names += (names.empty() ? "" : ", ") + sub->get_name();
+    }
+    if (!known) {
+      fmt::print(stderr, "enskog: error: unknown command '{}' (commands: {})\n", argv[1], names);
+      return 2;
+    }
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -17,16 +17,13 @@
 
 extern char** environ;
 
+#include "../test_support.hpp"
+
 namespace {
 
 namespace fs = std::filesystem;
 
-std::string read(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+std::string read(const fs::path& p) { return enskog::testing::read_text(p.string()); }
 
 int run(const std::string& args, std::string* output = nullptr) {
   const fs::path log = fs::temp_directory_path() / ("enskog_sweep_test_" + std::to_string(::getpid()) + ".log");

@@ -21,12 +21,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string read(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+std::string read(const fs::path& p) { return enskog::testing::read_text(p.string()); }
 
 // A long-format data table: series -> rows of numbers.
 std::map<std::string, std::vector<std::vector<double>>> read_series(const fs::path& p) {

@@ -19,6 +19,7 @@
 #include "enskog/init/initial_state.hpp"
 #include "enskog/io/atomic_file.hpp"
 #include "enskog/measure/rdf_observer.hpp"
+#include "enskog/measure/snapshot_observer.hpp"
 #include "enskog/measure/thermo_observer.hpp"
 #include "enskog/measure/velocity_histogram_observer.hpp"
 
@@ -80,10 +81,33 @@ nlohmann::json run_simulation(const RunConfig& config, const RunOptions& options
       throw Error("output directory '" + options.out_dir.string() + "' is not writable");
     }
   } else {
+    InitOptions init;
+    init.seed = seed;
+    init.file = config.system.init_file;
+    init.hard_spheres = config.hard();
+    const auto place = [&] {
+      return make_initial_state(config.system.init, static_cast<std::size_t>(config.system.n_particles),
+                                config.system.phi, units::diameter, init);
+    };
+    // An init file is read (and a bad one refused) before the output directory is made;
+    // the other placers may take a while, so they run after its checks.
+    std::optional<InitialState> start;
+    if (config.system.init == "file") {
+      start = place();
+      if (config.system.init_velocities == "file" && !start->has_velocities) {
+        throw Error("system.init_velocities", "\"file\"",
+                    "the last frame of system.init_file = \"" + config.system.init_file +
+                        "\" has no velo:R:3 column (use \"auto\" or \"maxwell\")");
+      }
+    }
     prepare_output_directory(options.out_dir, options.force);
-    system = make_positions(config.system.init, static_cast<std::size_t>(config.system.n_particles), config.system.phi,
-                            units::diameter, seed);
-    assign_maxwell_velocities(system, config.drive.temperature, seed);
+    if (!start) start = place();
+    system = std::move(start->system);
+    // Velocities of the init file (system.init_velocities "auto" or "file") are taken as
+    // they are; all other starts get a Maxwellian at the target temperature.
+    if (!start->has_velocities || config.system.init_velocities == "maxwell") {
+      assign_maxwell_velocities(system, config.drive.temperature, seed);
+    }
     write_file_atomically(options.out_dir / "config.toml", resolved_config_text(config));
   }
 
@@ -98,6 +122,14 @@ nlohmann::json run_simulation(const RunConfig& config, const RunOptions& options
   if (config.measure.rdf_every > 0) {
     observers.push_back(std::make_unique<RdfObserver>(rdf_max, static_cast<int>(config.measure.rdf_bins),
                                                       static_cast<int>(config.measure.rdf_every)));
+  }
+  if (config.measure.snapshot_interval > 0.0 || config.measure.snapshot_final) {
+    SnapshotSettings snapshots;
+    snapshots.interval = config.measure.snapshot_interval;
+    snapshots.xyz = config.measure.snapshot_format != "vtp";
+    snapshots.vtp = config.measure.snapshot_format != "xyz";
+    snapshots.final = config.measure.snapshot_final;
+    observers.push_back(std::make_unique<SnapshotObserver>(options.out_dir, snapshots, system, options.resume));
   }
   if (resume) restore_observers(*resume, observers);
 

@@ -26,7 +26,12 @@ int threads_to_use(std::int64_t requested, std::size_t particles) {
   return static_cast<int>(std::min(requested, useful));
 }
 
-void check_stability(const Sample& sample, const ThermoRow& row, double max_overlap) {
+// A granular temperature this many times the target means energy is being created: the
+// time step too large for the spring (the integrator gains energy in each contact) or a
+// random-acceleration amplitude far too large.
+constexpr double temperature_explosion_factor = 100.0;
+
+void check_stability(const Sample& sample, const ThermoRow& row, double max_overlap, double target_temperature) {
   if (!std::isfinite(row.temperature) || !std::isfinite(row.y)) {
     throw Error(
         fmt::format("run unstable at t = {:.4f}: non-finite temperature or pressure; "
@@ -38,6 +43,12 @@ void check_stability(const Sample& sample, const ThermoRow& row, double max_over
         fmt::format("run unstable at t = {:.4f}: overlap {:.3g} d exceeds run.max_overlap = {:.3g} d; "
                     "contact.stiffness too low for the temperature, or cohesion too strong",
                     sample.time, row.max_overlap_over_d, max_overlap));
+  }
+  if (row.temperature > temperature_explosion_factor * target_temperature) {
+    throw Error(
+        fmt::format("run unstable at t = {:.4f}: temperature {:.3g} exceeds {:g} times the target {:g}; "
+                    "run.dt too large for contact.stiffness, or drive.amplitude too large",
+                    sample.time, row.temperature, temperature_explosion_factor, target_temperature));
   }
 }
 
@@ -76,7 +87,7 @@ void run_soft_model(RunContext& ctx) {
     sample.pairs = &engine.pair_sums();
     sample.temperature = temperature(system);
     ctx.observe(sample);
-    check_stability(sample, ctx.thermo.last(), config.run.max_overlap);
+    check_stability(sample, ctx.thermo.last(), config.run.max_overlap, config.drive.temperature);
   };
 
   std::uint64_t step = 0;

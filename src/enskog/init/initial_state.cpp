@@ -1,5 +1,7 @@
 #include "enskog/init/initial_state.hpp"
 
+#include <fmt/format.h>
+
 #include <cmath>
 #include <functional>
 #include <map>
@@ -10,22 +12,46 @@
 #include "enskog/core/rng.hpp"
 #include "enskog/init/lubachevsky_stillinger.hpp"
 #include "enskog/init/random_packing.hpp"
+#include "enskog/io/snapshot_files.hpp"
+#include "enskog/neighbor/cell_list.hpp"
+#include "enskog/neighbor/periodic_shift.hpp"
 
 namespace enskog {
 
 namespace {
 
-using Placer = std::function<void(System&, std::uint64_t seed)>;
+// Fills the positions of the system (size, box and diameter set); returns whether it
+// also set the velocities.
+using Placer = std::function<bool(System&, const InitOptions&)>;
 
 const std::map<std::string, Placer>& registry() {
   static const std::map<std::string, Placer> placers = {
-      {"fcc", [](System& s, std::uint64_t) { place_fcc(s); }},
+      {"fcc",
+       [](System& s, const InitOptions&) {
+         place_fcc(s);
+         return false;
+       }},
       // Random starts: Lubachevsky-Stillinger compression ("random", also under its own
       // name), or the faster soft compression, whose states have 4-14 times as many
       // near-contacts as an equilibrium hard-sphere fluid (README, "Initial states").
-      {"random", [](System& s, std::uint64_t seed) { compress_lubachevsky_stillinger(s, seed); }},
-      {"lubachevsky_stillinger", [](System& s, std::uint64_t seed) { compress_lubachevsky_stillinger(s, seed); }},
-      {"soft_compression", [](System& s, std::uint64_t seed) { place_random(s, seed); }},
+      {"random",
+       [](System& s, const InitOptions& o) {
+         compress_lubachevsky_stillinger(s, o.seed);
+         return false;
+       }},
+      {"lubachevsky_stillinger",
+       [](System& s, const InitOptions& o) {
+         compress_lubachevsky_stillinger(s, o.seed);
+         return false;
+       }},
+      {"soft_compression",
+       [](System& s, const InitOptions& o) {
+         place_random(s, o.seed);
+         return false;
+       }},
+      // The last frame of an extended XYZ file (an enskog snapshot, or any with a cubic
+      // Lattice and a pos column).
+      {"file", [](System& s, const InitOptions& o) { return place_from_file(s, o.file, o.hard_spheres); }},
   };
   return placers;
 }
@@ -39,16 +65,104 @@ bool is_fcc_count(std::size_t n) {
   return 4 * c * c * c == n;
 }
 
-System make_positions(const std::string& init, std::size_t n, double phi, double diameter, std::uint64_t seed) {
-  System system;
+InitialState make_initial_state(const std::string& init, std::size_t n, double phi, double diameter,
+                                const InitOptions& options) {
+  InitialState state;
+  System& system = state.system;
   system.diameter = diameter;
   system.particles.resize(n);
   system.box = Box(box_length_for(n, phi, diameter));
   const auto it = registry().find(init);
   if (it == registry().end())
     throw Error("system.init", "\"" + init + "\"", "must be one of " + quoted_list(init_names()));
-  it->second(system, seed);
-  return system;
+  state.has_velocities = it->second(system, options);
+  return state;
+}
+
+System make_positions(const std::string& init, std::size_t n, double phi, double diameter, std::uint64_t seed) {
+  InitOptions options;
+  options.seed = seed;
+  return make_initial_state(init, n, phi, diameter, options).system;
+}
+
+bool place_from_file(System& system, const std::filesystem::path& file, bool hard_spheres) {
+  const std::string key = "system.init_file";
+  const std::string value = fmt::format("\"{}\"", file.string());
+  if (file.empty()) throw Error(key, "\"\"", "must name an extended XYZ file when system.init = \"file\"");
+  XyzFrame frame;
+  try {
+    frame = read_last_xyz_frame(file);
+  } catch (const Error& e) {
+    std::string what = e.what();  // "PATH line K: ..." -> "line K: ..." (the key names the path)
+    if (what.rfind(file.string() + " ", 0) == 0) what.erase(0, file.string().size() + 1);
+    throw Error(key, value, what);
+  }
+  const auto where = [&] { return fmt::format("the frame at line {}", frame.line); };
+  const std::size_t n = system.size();
+  if (frame.positions.size() != n) {
+    throw Error(key, value,
+                fmt::format("{} has {} particles, but system.n_particles = {}", where(), frame.positions.size(), n));
+  }
+  const double length = system.box.length();
+  if (std::fabs(frame.box_length - length) > 1e-6 * length) {
+    throw Error(key, value,
+                fmt::format("{} has the box length L = {:.17g}, but system.n_particles = {} and system.phi = {:.17g} "
+                            "give L = {:.17g} (the phi of that box is {:.17g})",
+                            where(), frame.box_length, n, system.packing_fraction(), length,
+                            system.packing_fraction() * std::pow(length / frame.box_length, 3)));
+  }
+  if (frame.radii) {
+    for (std::size_t i = 0; i < n; ++i) {
+      const double r = (*frame.radii)[i];
+      if (std::fabs(r - 0.5 * system.diameter) > 1e-9 * system.diameter) {
+        throw Error(key, value,
+                    fmt::format("{}: particle id {} has radius {:.17g}, but enskog's spheres have radius {:.17g}",
+                                where(), i, r, 0.5 * system.diameter));
+      }
+    }
+  }
+  auto& p = system.particles;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec3& r = frame.positions[i];
+    if (r.x < -length || r.x > 2.0 * length || r.y < -length || r.y > 2.0 * length || r.z < -length ||
+        r.z > 2.0 * length) {
+      throw Error(key, value,
+                  fmt::format("{}: particle id {} at ({:.17g}, {:.17g}, {:.17g}) lies more than a box length "
+                              "outside the box [0, {:.17g})",
+                              where(), i, r.x, r.y, r.z, length));
+    }
+    p.set_position(i, r);  // the store is in id order: particles.id[i] = i
+    if (frame.velocities) p.set_velocity(i, (*frame.velocities)[i]);
+  }
+  if (hard_spheres) {
+    // A pair closer than d beyond a tolerance would overlap for ever in the hard model.
+    System wrapped = system;
+    wrap_positions(wrapped);
+    const auto& w = wrapped.particles;
+    const auto shifts = shift_table(length);
+    const double limit = system.diameter * (1.0 - 1e-6);
+    double closest = system.diameter;
+    std::uint32_t a = 0, b = 0;
+    find_pairs(wrapped, system.diameter, [&](std::uint32_t i, std::uint32_t j, std::uint32_t shift) {
+      const Vec3& s = shifts[shift];
+      const double dx = w.x[i] - w.x[j] + s.x;
+      const double dy = w.y[i] - w.y[j] + s.y;
+      const double dz = w.z[i] - w.z[j] + s.z;
+      const double r = std::sqrt(dx * dx + dy * dy + dz * dz);
+      if (r < closest) {
+        closest = r;
+        a = w.id[i];
+        b = w.id[j];
+      }
+    });
+    if (closest < limit) {
+      throw Error(key, value,
+                  fmt::format("{}: particles {} and {} overlap by {:.3g} d (more than 1e-6 d allowed for "
+                              "system.model = \"hard\"); a soft-sphere state needs system.model = \"soft\"",
+                              where(), std::min(a, b), std::max(a, b), 1.0 - closest / system.diameter));
+    }
+  }
+  return frame.velocities.has_value();
 }
 
 void place_fcc(System& system) {

@@ -256,7 +256,10 @@ void validate(const RunConfig& c, const KeyReader& keys) {
   const auto& mea = c.measure;
   constexpr std::int64_t max_particles = std::int64_t{1} << (32 - VerletList::shift_bits);
   require(sys.n_particles >= 2 && sys.n_particles <= max_particles, "system.n_particles",
-          std::to_string(sys.n_particles), "must be in [2, " + std::to_string(max_particles) + "]");
+          std::to_string(sys.n_particles),
+          "must be in [2, " + std::to_string(max_particles) + "] (the neighbour lists number particles in " +
+              std::to_string(32 - VerletList::shift_bits) + " bits; " + std::to_string(max_particles) +
+              " spheres already take tens of GB)");
   require(sys.phi > 0.0 && sys.phi < 0.74, "system.phi", render(sys.phi),
           "must be in (0, 0.74) (FCC close packing is 0.7405)");
   require(one_of(sys.init, init_names()), "system.init", "\"" + sys.init + "\"",
@@ -266,7 +269,20 @@ void validate(const RunConfig& c, const KeyReader& keys) {
             std::to_string(sys.n_particles),
             "an FCC start needs N = 4 c^3 (32, 108, 256, 500, 864, 2048, 4000, 32000, ...)");
   }
-  if (sys.init != "fcc") {
+  if (sys.init == "file") {
+    require(!sys.init_file.empty(), "system.init_file", "\"\"",
+            "must name an extended XYZ file (e.g. an enskog snapshots.xyz) when system.init = \"file\"");
+    require(one_of(sys.init_velocities, init_velocity_names()), "system.init_velocities",
+            "\"" + sys.init_velocities + "\"", "must be one of " + quoted_list(init_velocity_names()));
+  } else {
+    for (const char* key : {"system.init_file", "system.init_velocities"}) {
+      if (keys.has(key)) {
+        throw Error("key '" + std::string(key) + "' only applies to system.init = \"file\" (system.init = \"" +
+                    sys.init + "\")");
+      }
+    }
+  }
+  if (sys.init != "fcc" && sys.init != "file") {
     require(sys.phi <= max_random_packing_fraction, "system.phi", render(sys.phi),
             "a random start allows phi in (0, 0.60]");
   }
@@ -322,6 +338,14 @@ void validate(const RunConfig& c, const KeyReader& keys) {
   require(mea.rdf_bins >= 1 && mea.rdf_bins <= 100000, "measure.rdf_bins", std::to_string(mea.rdf_bins),
           "must be in [1, 100000]");
   require(mea.rdf_every >= 0, "measure.rdf_every", std::to_string(mea.rdf_every), "must be >= 0 (0: no g(r))");
+  require(std::isfinite(mea.snapshot_interval) && mea.snapshot_interval >= 0.0, "measure.snapshot_interval",
+          render(mea.snapshot_interval), "must be >= 0 (simulated time; 0: only the final snapshot)");
+  require(mea.snapshot_interval == 0.0 || (run.equilibration_time + run.time) / mea.snapshot_interval <= 1.0e6,
+          "measure.snapshot_interval", render(mea.snapshot_interval),
+          "gives more than 1e6 snapshots over the run (" + render(run.equilibration_time + run.time) +
+              " time units); make it larger");
+  require(one_of(mea.snapshot_format, snapshot_format_names()), "measure.snapshot_format",
+          "\"" + mea.snapshot_format + "\"", "must be one of " + quoted_list(snapshot_format_names()));
   // The box must hold the neighbour search: L/2 >= interaction range + skin.
   const double length = box_length_for(static_cast<std::size_t>(sys.n_particles), sys.phi, units::diameter);
   const double range = units::diameter + (!c.hard() && con.hamaker > 0.0 ? con.cohesion_range : 0.0) + run.skin;
@@ -348,6 +372,8 @@ RunConfig parse_run_config(toml::table table, const std::vector<std::string>& ov
   keys.read("system.n_particles", c.system.n_particles);
   keys.read("system.phi", c.system.phi);
   keys.read("system.init", c.system.init);
+  keys.read("system.init_file", c.system.init_file);
+  keys.read("system.init_velocities", c.system.init_velocities);
   keys.read("contact.stiffness", c.contact.stiffness);
   keys.read("contact.restitution", c.contact.restitution);
   keys.read("contact.hamaker", c.contact.hamaker);
@@ -379,6 +405,9 @@ RunConfig parse_run_config(toml::table table, const std::vector<std::string>& ov
   keys.read("measure.rdf_bins", c.measure.rdf_bins);
   keys.read("measure.rdf_max", c.measure.rdf_max);
   keys.read("measure.rdf_every", c.measure.rdf_every);
+  keys.read("measure.snapshot_interval", c.measure.snapshot_interval);
+  keys.read("measure.snapshot_format", c.measure.snapshot_format);
+  keys.read("measure.snapshot_final", c.measure.snapshot_final);
   keys.reject_unknown();
   resolve_model_keys(c, keys);
   validate(c, keys);
@@ -391,7 +420,14 @@ RunConfig load_run_config(const std::filesystem::path& path, const std::vector<s
   if (std::filesystem::is_directory(path, ec))
     throw Error("config file '" + path.string() + "' is a directory, not a file");
   try {
-    return parse_run_config(toml::parse_file(path.string()), overrides);
+    RunConfig config = parse_run_config(toml::parse_file(path.string()), overrides);
+    // An init file is relative to the config file's directory; made absolute, so that the
+    // resolved config.toml (read again on --resume) names the same file.
+    if (config.system.init == "file" && std::filesystem::path(config.system.init_file).is_relative()) {
+      config.system.init_file =
+          std::filesystem::absolute(path.parent_path() / config.system.init_file).lexically_normal().string();
+    }
+    return config;
   } catch (const toml::parse_error& e) {
     std::ostringstream s;
     s << "config file '" << path.string() << "': " << e.description() << " (line " << e.source().begin.line << ")";
@@ -400,6 +436,8 @@ RunConfig load_run_config(const std::filesystem::path& path, const std::vector<s
 }
 
 std::vector<std::string> model_names() { return {hard_model, soft_model}; }
+std::vector<std::string> init_velocity_names() { return {"auto", "file", "maxwell"}; }
+std::vector<std::string> snapshot_format_names() { return {"both", "vtp", "xyz"}; }
 
 double hard_default_skin(double phi) { return std::clamp(2.0 - 4.0 * (phi - 0.3), 0.8, 2.4); }
 
@@ -437,10 +475,14 @@ toml::table RunConfig::to_toml() const {
   run_table.insert("seed", run.seed);
   run_table.insert("skin", run.skin);
   run_table.insert("checkpoint_seconds", run.checkpoint_seconds);
+  toml::table system_table{
+      {"model", system.model}, {"n_particles", system.n_particles}, {"phi", system.phi}, {"init", system.init}};
+  if (system.init == "file") {
+    system_table.insert("init_file", system.init_file);
+    system_table.insert("init_velocities", system.init_velocities);
+  }
   return toml::table{
-      {"system",
-       toml::table{
-           {"model", system.model}, {"n_particles", system.n_particles}, {"phi", system.phi}, {"init", system.init}}},
+      {"system", system_table},
       {"contact", contact_table},
       {"drive", drive_table},
       {"run", run_table},
@@ -448,7 +490,10 @@ toml::table RunConfig::to_toml() const {
                               {"histogram_bins", measure.histogram_bins},
                               {"rdf_bins", measure.rdf_bins},
                               {"rdf_max", measure.rdf_max},
-                              {"rdf_every", measure.rdf_every}}},
+                              {"rdf_every", measure.rdf_every},
+                              {"snapshot_interval", measure.snapshot_interval},
+                              {"snapshot_format", measure.snapshot_format},
+                              {"snapshot_final", measure.snapshot_final}}},
   };
 }
 

@@ -25,6 +25,12 @@ struct SystemSettings {
   std::int64_t n_particles = 500;
   double phi = 0.3;
   std::string init = "fcc";
+  // init = "file": the extended XYZ file whose last frame is the start (a relative path
+  // is resolved against the config file's directory by load_run_config), and where the
+  // velocities come from: "auto" (the file's if it has a velo column, else Maxwellian),
+  // "file" (the file must have them) or "maxwell".
+  std::string init_file;
+  std::string init_velocities = "auto";
 };
 
 struct ContactSettings {
@@ -70,7 +76,14 @@ struct MeasureSettings {
   std::int64_t rdf_bins = 200;
   double rdf_max = 0.0;         // 0: min(3 d, L/2)
   std::int64_t rdf_every = 10;  // in samples
+  // Snapshots (measure/snapshot_observer.hpp): every snapshot_interval of simulated time
+  // (0: none during the run), and of the final state if snapshot_final.
+  double snapshot_interval = 0.0;
+  std::string snapshot_format = "xyz";  // "xyz", "vtp" or "both"
+  bool snapshot_final = true;
 };
+std::vector<std::string> init_velocity_names();
+std::vector<std::string> snapshot_format_names();
 
 struct RunConfig {
   SystemSettings system;

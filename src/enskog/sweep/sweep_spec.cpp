@@ -91,14 +91,28 @@ void merge_config(toml::table& into, const toml::table& from) {
   }
 }
 
+// The most points a sweep may have: a few hundred bytes of [vary] lists would otherwise
+// multiply out to more points than memory holds.
+constexpr std::size_t max_sweep_points = 10000;
+
 std::vector<std::vector<std::pair<std::string, std::string>>> product_points(const toml::table& vary) {
-  std::vector<std::vector<std::pair<std::string, std::string>>> points{{}};
+  std::size_t count = 1;
   for (const auto& [name, node] : vary) {
-    const std::string key = sweep_key(std::string(name.str()));
+    (void)sweep_key(std::string(name.str()));
     const auto* list = node.as_array();
     if (list == nullptr || list->empty()) {
       throw Error("sweep [vary] " + std::string(name.str()) + ": must be a non-empty list of values, e.g. [0.1, 0.2]");
     }
+    if (list->size() > max_sweep_points / count) {
+      throw Error(fmt::format("sweep [vary]: the lists multiply out to more than {} points (at '{}'); split the sweep",
+                              max_sweep_points, name.str()));
+    }
+    count *= list->size();
+  }
+  std::vector<std::vector<std::pair<std::string, std::string>>> points{{}};
+  for (const auto& [name, node] : vary) {
+    const std::string key = sweep_key(std::string(name.str()));
+    const auto* list = node.as_array();
     std::vector<std::vector<std::pair<std::string, std::string>>> next;
     for (const auto& point : points) {
       for (const auto& item : *list) {
