@@ -5,6 +5,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -165,5 +166,32 @@ INSTANTIATE_TEST_SUITE_P(Cli, BadInputTest, ::testing::ValuesIn(cases),
                          [](const ::testing::TestParamInfo<BadInput>& info) { return std::string(info.param.name); });
 
 TEST(BadInput, TheTableHasAtLeastThirtyCases) { EXPECT_GE(cases.size(), 30U); }
+
+}  // namespace
+
+namespace {
+
+// An N under the index limit but beyond this machine's memory is refused before anything
+// is allocated or written (skipped on machines with more than 256 B x 1.3e8 = 34 GB).
+TEST(BadInputMemory, NBeyondThisMachinesMemoryIsRefusedBeforeAllocating) {
+  const double memory = static_cast<double>(::sysconf(_SC_PHYS_PAGES)) * static_cast<double>(::sysconf(_SC_PAGE_SIZE));
+  const double n = std::ceil(1.01 * memory / 256.0);
+  if (!(n < 1.3e8)) GTEST_SKIP() << "this machine has more memory than any allowed N needs";
+  const fs::path dir = fs::temp_directory_path() / "enskog_bad_input_memory";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  std::ofstream(dir / "input.toml") << "[system]\ninit = \"random\"\nn_particles = " << static_cast<long long>(n)
+                                    << "\n";
+  const std::string command = std::string(ENSKOG_BINARY) + " run " + (dir / "input.toml").string() + " --quiet --out " +
+                              (dir / "out").string() + " > " + (dir / "log.txt").string() + " 2>&1";
+  const int status = WEXITSTATUS(std::system(command.c_str()));
+  std::ifstream in(dir / "log.txt");
+  std::stringstream log;
+  log << in.rdbuf();
+  EXPECT_EQ(status, 2) << log.str();
+  EXPECT_NE(log.str().find("system.n_particles"), std::string::npos) << log.str();
+  EXPECT_NE(log.str().find("GB of memory"), std::string::npos) << log.str();
+  EXPECT_FALSE(fs::exists(dir / "out"));
+}
 
 }  // namespace

@@ -69,8 +69,30 @@ std::string resolved_config_text(const RunConfig& config) {
   return s.str();
 }
 
+namespace {
+
+// Refuses, before anything is allocated or written, an N whose particle arrays alone
+// (a lower bound: 256 bytes per particle; the engines need more) exceed this machine's
+// physical memory, instead of failing later in an allocation or being killed.
+void require_memory_for(std::int64_t n_particles) {
+  constexpr double bytes_per_particle = 256.0;
+  const double pages = static_cast<double>(::sysconf(_SC_PHYS_PAGES));
+  const double page_size = static_cast<double>(::sysconf(_SC_PAGE_SIZE));
+  if (pages <= 0.0 || page_size <= 0.0) return;  // unknown: let the allocation decide
+  const double needed = bytes_per_particle * static_cast<double>(n_particles);
+  const double available = pages * page_size;
+  if (needed > available) {
+    throw Error(
+        "system.n_particles", std::to_string(n_particles),
+        fmt::format("needs at least {:.3g} GB of memory, this machine has {:.3g} GB", needed / 1e9, available / 1e9));
+  }
+}
+
+}  // namespace
+
 nlohmann::json run_simulation(const RunConfig& config, const RunOptions& options) {
   const ModelRunner run_model = model_runner(config.system.model);
+  require_memory_for(config.system.n_particles);
   const auto seed = static_cast<std::uint64_t>(config.run.seed);
   std::optional<CheckpointReader> resume;
   System system;
