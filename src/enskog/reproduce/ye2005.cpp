@@ -121,17 +121,19 @@ std::string fig10_driver(double phi, double e) {
   return phi >= 0.45 - 1e-9 && e < 1.0 ? "random_acceleration" : "rescale";
 }
 
+// Fig. 3 adds phi = 0.65 to the study's fractions: the solid branch needs a point past 0.6.
+std::vector<double> fig3_phis(const Study& s) {
+  auto p = s.phis;
+  if (std::find_if(p.begin(), p.end(), [](double x) { return std::abs(x - 0.65) < 1e-9; }) == p.end()) {
+    p.push_back(0.65);
+  }
+  return p;
+}
+
 std::vector<NamedPoint> study_points(const Study& s) {
   std::vector<NamedPoint> points;
   auto add = [&](const std::string& name, Values v) { points.push_back({name, std::move(v)}); };
-  const std::vector<double> fig3_phis = [&] {
-    auto p = s.phis;
-    if (std::find_if(p.begin(), p.end(), [](double x) { return std::abs(x - 0.65) < 1e-9; }) == p.end()) {
-      p.push_back(0.65);
-    }
-    return p;
-  }();
-  for (const double phi : fig3_phis) {
+  for (const double phi : fig3_phis(s)) {
     add("fig03/soft_phi=" + p2(phi),
         soft_point(phi, 1.0, "fcc", "rescale", s.equilibration, dilute_time(s.time, phi, 3.0)));
     add("fig03/hard_phi=" + p2(phi), hard_point(phi, 1.0, "fcc", 0.1 * s.hard_time, s.hard_time));
@@ -408,10 +410,7 @@ FigureReport figure3(const Context& c) {
   const std::string theory_file = "data/fig03_theory.csv";
   LongTable table({"phi", "y", "y_err"});
   LongTable theory({"phi", "y"});
-  std::vector<double> phis = c.study.phis;
-  if (std::find_if(phis.begin(), phis.end(), [](double x) { return std::abs(x - 0.65) < 1e-9; }) == phis.end()) {
-    phis.push_back(0.65);
-  }
+  const std::vector<double> phis = fig3_phis(c.study);
   double worst_soft = 0.0;
   double worst_hard = 0.0;
   ToleranceCheck soft_check(0.02);
