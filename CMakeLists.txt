@@ -8,6 +8,7 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(ENSKOG_BUILD_TESTS "Build the test suite" ON)
 option(ENSKOG_BUILD_BENCH "Build the benchmarks" ON)
+option(ENSKOG_MPI "Spread sweeps over MPI ranks (mpirun -np R enskog sweep; OpenMPI, libopenmpi-dev)" ON)
 option(ENSKOG_FUZZ "Build the libFuzzer targets in fuzz/ (clang only; see the fuzz preset)" OFF)
 
 # The hot loops need SSE4 (x86-64-v2, every x86-64 CPU since 2009) to vectorise the soft
@@ -36,6 +37,10 @@ find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(TOMLPP REQUIRED IMPORTED_TARGET tomlplusplus)
+if(ENSKOG_MPI)
+  # scripts/setup installs libopenmpi-dev; -DENSKOG_MPI=OFF builds without (--shard still works).
+  find_package(MPI REQUIRED COMPONENTS CXX)
+endif()
 
 # The code version recorded in every summary.json.
 execute_process(COMMAND git describe --always --dirty --tags

@@ -14,6 +14,9 @@ function(enskog_test_suite name label)
 endfunction()
 
 enskog_test_suite(enskog_unit_tests unit)
+if(ENSKOG_MPI)
+  target_compile_definitions(enskog_unit_tests PRIVATE ENSKOG_MPIEXEC="${MPIEXEC_EXECUTABLE}")
+endif()
 enskog_test_suite(enskog_physics_tests physics)
 # Validation: the quick reproduction of the paper, run once as a fixture (about 10 minutes
 # on 2 cores, alone: RUN_SERIAL), then tests that read its output.

@@ -57,7 +57,7 @@ void prepare_output_directory(const std::filesystem::path& dir, bool force) {
     if (!fs::is_empty(dir, ec) && !force) {
       throw Error("output directory '" + dir.string() + "' is not empty; use --force to overwrite or --out elsewhere");
     }
-  } else if (!fs::create_directories(dir, ec) || ec) {
+  } else if (!fs::create_directories(dir, ec) && (ec || !fs::is_directory(dir))) {  // another may create it first
     throw Error("cannot create output directory '" + dir.string() + "': " + ec.message());
   }
   if (::access(dir.c_str(), W_OK) != 0) throw Error("output directory '" + dir.string() + "' is not writable");

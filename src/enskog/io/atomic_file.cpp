@@ -4,13 +4,16 @@
 #include <unistd.h>
 
 #include <cstdio>
+#include <string>
 
 #include "enskog/core/error.hpp"
 
 namespace enskog {
 
 void write_file_atomically(const std::filesystem::path& path, std::string_view contents) {
-  const std::filesystem::path tmp = path.string() + ".tmp";
+  // The process id keeps writers in different processes (sweep shards, MPI ranks) off
+  // each other's temporary file; the rename is atomic either way.
+  const std::filesystem::path tmp = path.string() + ".tmp." + std::to_string(::getpid());
   const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
   if (fd < 0) throw Error("cannot write " + tmp.string());
   std::size_t done = 0;

@@ -14,6 +14,7 @@
 #include <fstream>
 #include <mutex>
 #include <numbers>
+#include <optional>
 #include <sstream>
 #include <thread>
 
@@ -58,26 +59,45 @@ std::string format_duration(double seconds) {
   return fmt::format("{}:{:02}", s / 60, s % 60);
 }
 
-// Holds an exclusive lock on OUT/.lock for the lifetime of the sweep, so that two sweeps
-// never write the same directory.
-class DirectoryLock {
+// An flock(2) on a file, held for the object's lifetime. The sweep holds OUT/.lock
+// (exclusive for a whole sweep, shared for a shard, so that shards run side by side but
+// never beside a whole sweep), each sharded point OUT/.locks/<name>, and a writer of
+// results.csv OUT/.results.lock.
+class FileLock {
  public:
-  explicit DirectoryLock(const std::filesystem::path& dir) {
-    const auto path = dir / ".lock";
-    fd_ = ::open(path.c_str(), O_RDWR | O_CREAT, 0644);
+  enum class Mode { exclusive, shared };
+  // Blocks until the lock is free if wait, else returns an unlocked object at once.
+  FileLock(const std::filesystem::path& path, Mode mode, bool wait) {
+    fd_ = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
     if (fd_ < 0) throw Error("cannot create " + path.string());
-    if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
+    const int operation = (mode == Mode::exclusive ? LOCK_EX : LOCK_SH) | (wait ? 0 : LOCK_NB);
+    if (::flock(fd_, operation) != 0) {
       ::close(fd_);
-      throw Error("sweep directory '" + dir.string() + "' is in use by another enskog sweep");
+      fd_ = -1;
     }
   }
-  DirectoryLock(const DirectoryLock&) = delete;
-  DirectoryLock& operator=(const DirectoryLock&) = delete;
-  ~DirectoryLock() { ::close(fd_); }
+  FileLock(const FileLock&) = delete;
+  FileLock& operator=(const FileLock&) = delete;
+  ~FileLock() {
+    if (fd_ >= 0) ::close(fd_);
+  }
+  [[nodiscard]] bool held() const { return fd_ >= 0; }
 
  private:
   int fd_ = -1;
 };
+
+// The summary of a point that finished in its directory with exactly its config.
+std::optional<nlohmann::json> finished_summary(const std::filesystem::path& dir, const RunConfig& config) {
+  const auto summary_file = dir / "summary.json";
+  if (!std::filesystem::exists(summary_file)) return std::nullopt;
+  if (read_text(dir / "config.toml") != resolved_config_text(config)) return std::nullopt;
+  try {
+    return nlohmann::json::parse(read_text(summary_file));
+  } catch (const nlohmann::json::exception&) {
+    return std::nullopt;  // written atomically, so only a foreign file gets here
+  }
+}
 
 nlohmann::json sweep_description(const SweepSpec& spec) {
   nlohmann::json points = nlohmann::json::array();
@@ -89,14 +109,27 @@ nlohmann::json sweep_description(const SweepSpec& spec) {
   return {{"sweep", spec.name}, {"code_version", git_version}, {"points", points}};
 }
 
-// An existing output directory must be empty or a sweep's (sweep.json) unless forced.
+// Whether a directory entry is one that a sweep writes (shards starting at once in one
+// directory see each other's first files before sweep.json exists).
+bool sweep_entry(const std::string& name) {
+  for (const char* known : {"sweep.json", ".lock", ".locks", ".results.lock", "results.csv", "points"}) {
+    if (name == known || name.starts_with(std::string(known) + ".tmp.")) return true;
+  }
+  return false;
+}
+
+// An existing output directory must hold a sweep (sweep.json) or only a sweep's files
+// unless forced.
 void prepare_sweep_directory(const std::filesystem::path& dir, bool force) {
   namespace fs = std::filesystem;
   std::error_code ec;
-  if (fs::exists(dir, ec) && fs::is_directory(dir, ec) && !fs::is_empty(dir, ec) && !fs::exists(dir / "sweep.json") &&
-      !force) {
-    throw Error("output directory '" + dir.string() +
-                "' is not empty and holds no sweep; use --force to write into it or --out elsewhere");
+  if (fs::is_directory(dir, ec) && !fs::exists(dir / "sweep.json") && !force) {
+    for (const auto& entry : fs::directory_iterator(dir, ec)) {
+      if (!sweep_entry(entry.path().filename().string())) {
+        throw Error("output directory '" + dir.string() +
+                    "' is not empty and holds no sweep; use --force to write into it or --out elsewhere");
+      }
+    }
   }
   prepare_output_directory(dir, true);
   fs::create_directories(dir / "points", ec);
@@ -143,6 +176,26 @@ bool resumable(const std::filesystem::path& dir, const RunConfig& config) {
 }
 
 }  // namespace
+
+Shard parse_shard(const std::string& text) {
+  const auto slash = text.find('/');
+  Shard shard;
+  try {
+    if (slash == std::string::npos) throw std::invalid_argument("no slash");
+    std::size_t used = 0;
+    shard.index = std::stoi(text.substr(0, slash), &used);
+    if (used != slash) throw std::invalid_argument("index");
+    const std::string count = text.substr(slash + 1);
+    shard.count = std::stoi(count, &used);
+    if (used != count.size()) throw std::invalid_argument("count");
+  } catch (const std::logic_error&) {
+    throw Error("--shard = '" + text + "': expected i/n, the shard i (0 <= i < n) of n");
+  }
+  if (shard.count < 1 || shard.index < 0 || shard.index >= shard.count) {
+    throw Error("--shard = '" + text + "': the shard index must lie in [0, n) and n >= 1");
+  }
+  return shard;
+}
 
 std::filesystem::path point_directory(const std::filesystem::path& out_dir, const SweepPoint& point) {
   return out_dir / "points" / point.name;
@@ -210,10 +263,34 @@ std::string results_table(const SweepSpec& spec, const std::vector<PointOutcome>
   return out;
 }
 
+void write_results(const SweepSpec& spec, const std::filesystem::path& out_dir, std::vector<PointOutcome>& outcomes) {
+  const FileLock lock(out_dir / ".results.lock", FileLock::Mode::exclusive, true);
+  for (auto& o : outcomes) {
+    if (o.status != Status::pending) continue;
+    if (auto summary = finished_summary(o.dir, o.point->config)) {
+      o.status = Status::skipped;
+      o.summary = std::move(*summary);
+    }
+  }
+  write_file_atomically(out_dir / "results.csv", results_table(spec, outcomes));
+}
+
+void prepare_sweep(const SweepSpec& spec, const std::filesystem::path& out_dir, bool force) {
+  prepare_sweep_directory(out_dir, force);
+  write_file_atomically(out_dir / "sweep.json", sweep_description(spec).dump(2) + "\n");
+}
+
 SweepResult run_sweep(const SweepSpec& spec, const SweepOptions& options) {
   namespace fs = std::filesystem;
+  const Shard shard = options.shard;
   prepare_sweep_directory(options.out_dir, options.force);
-  const DirectoryLock lock(options.out_dir);
+  const FileLock lock(options.out_dir / ".lock", shard.whole() ? FileLock::Mode::exclusive : FileLock::Mode::shared,
+                      false);
+  if (!lock.held()) {
+    throw Error("sweep directory '" + options.out_dir.string() + "' is in use by another enskog sweep" +
+                (shard.whole() ? "" : " that is not a shard"));
+  }
+  if (!shard.whole()) fs::create_directories(options.out_dir / ".locks");
   write_file_atomically(options.out_dir / "sweep.json", sweep_description(spec).dump(2) + "\n");
 
   SweepResult result;
@@ -223,19 +300,21 @@ SweepResult run_sweep(const SweepSpec& spec, const SweepOptions& options) {
     auto& o = result.points[i];
     o.point = &spec.points[i];
     o.dir = point_directory(options.out_dir, spec.points[i]);
-    const auto summary_file = o.dir / "summary.json";
-    if (fs::exists(summary_file)) {
-      if (read_text(o.dir / "config.toml") == resolved_config_text(o.point->config)) {
-        o.status = Status::skipped;
-        o.summary = nlohmann::json::parse(read_text(summary_file));
-        ++result.skipped;
-        continue;
-      }
+    const bool owned = shard.owns(i);
+    if (auto summary = finished_summary(o.dir, o.point->config)) {
+      o.status = Status::skipped;
+      o.summary = std::move(*summary);
+      if (owned) ++result.skipped;
+      continue;
+    }
+    if (!owned) continue;  // another shard's, not finished yet
+    ++result.owned;
+    if (fs::exists(o.dir / "summary.json")) {
       if (!options.force) {
         throw Error("sweep point '" + o.point->name + "' in '" + o.dir.string() +
                     "' was run with another config; use --force to redo it, or --out elsewhere");
       }
-      fs::remove(summary_file);
+      fs::remove(o.dir / "summary.json");
     }
     to_run.push_back(i);
   }
@@ -248,7 +327,8 @@ SweepResult run_sweep(const SweepSpec& spec, const SweepOptions& options) {
     threads_per_point = std::max(threads_per_point, static_cast<int>(spec.points[i].config.run.threads));
   }
   int workers = options.parallel > 0 ? options.parallel : spec.parallel;
-  if (workers <= 0) workers = std::max(1, static_cast<int>(std::thread::hardware_concurrency()) / threads_per_point);
+  const int cores = options.cores > 0 ? options.cores : static_cast<int>(std::thread::hardware_concurrency());
+  if (workers <= 0) workers = std::max(1, cores / threads_per_point);
   workers = std::max(1, std::min<int>(workers, static_cast<int>(to_run.size())));
 
   double estimate_total = 0.0;
@@ -261,10 +341,15 @@ SweepResult run_sweep(const SweepSpec& spec, const SweepOptions& options) {
   int completed = 0;
   double estimate_done = 0.0;
   const auto start = Clock::now();
-  const auto total = static_cast<int>(spec.points.size());
+  result.owned += result.skipped;
+  const int total = result.owned;
 
   auto write_results = [&] {  // caller holds the mutex
-    write_file_atomically(options.out_dir / "results.csv", results_table(spec, result.points));
+    if (shard.whole()) {
+      write_file_atomically(options.out_dir / "results.csv", results_table(spec, result.points));
+    } else {
+      enskog::write_results(spec, options.out_dir, result.points);
+    }
   };
   auto eta = [&] {
     const double elapsed = std::chrono::duration<double>(Clock::now() - start).count();
@@ -292,6 +377,29 @@ SweepResult run_sweep(const SweepSpec& spec, const SweepOptions& options) {
       }
       auto& o = result.points[index];
       const auto t0 = Clock::now();
+      // A shard runs a point only under its lock; one held elsewhere is left to its
+      // holder, and one that finished meanwhile is taken as it is.
+      std::optional<FileLock> point_lock;
+      if (!shard.whole()) {
+        point_lock.emplace(options.out_dir / ".locks" / o.point->name, FileLock::Mode::exclusive, false);
+        std::optional<nlohmann::json> done_elsewhere;
+        if (point_lock->held()) done_elsewhere = finished_summary(o.dir, o.point->config);
+        if (!point_lock->held() || done_elsewhere) {
+          const std::scoped_lock guard(mutex);
+          --running;
+          ++completed;
+          estimate_done += estimated_seconds(o.point->config);
+          if (done_elsewhere) {
+            o.status = Status::skipped;
+            o.summary = std::move(*done_elsewhere);
+            ++result.skipped;
+          } else {
+            ++result.elsewhere;
+          }
+          changed.notify_all();
+          continue;
+        }
+      }
       nlohmann::json summary;
       std::string error;
       try {
@@ -328,7 +436,7 @@ SweepResult run_sweep(const SweepSpec& spec, const SweepOptions& options) {
       }
       write_results();
       if (options.log) {
-        const int done = result.skipped + result.finished + result.failed;
+        const int done = result.skipped + result.finished + result.failed + result.elsewhere;
         if (options.progress) fmt::print(stderr, "\r\033[K");
         if (error.empty()) {
           fmt::print(stderr, "[{}/{}] {} {}: y = {:.5g} +- {:.2g} ({:.1f} s; ETA {})\n", done, total, spec.name,
@@ -352,7 +460,7 @@ SweepResult run_sweep(const SweepSpec& spec, const SweepOptions& options) {
       if (options.progress) {
         const double elapsed = std::chrono::duration<double>(Clock::now() - start).count();
         fmt::print(stderr, "\r\033[Ksweep {}: {}/{} done ({} failed), {} running; {} elapsed, ETA {}", spec.name,
-                   result.skipped + result.finished + result.failed, total, result.failed, running,
+                   result.skipped + result.finished + result.failed + result.elsewhere, total, result.failed, running,
                    format_duration(elapsed), format_duration(eta()));
         std::fflush(stderr);
       }
