@@ -51,8 +51,20 @@ if(NOT ENSKOG_GIT_VERSION)
 endif()
 configure_file(src/enskog/core/version.hpp.in ${CMAKE_BINARY_DIR}/generated/enskog/core/version.hpp @ONLY)
 
+include(GNUInstallDirs)
 add_subdirectory(src)
 add_subdirectory(apps/enskog)
+
+# cmake --install: bin/enskog, lib/libenskog.a, include/enskog/, and the package config
+# that makes find_package(enskog) work (tests/install/ builds a consumer against it).
+include(CMakePackageConfigHelpers)
+install(EXPORT enskogTargets NAMESPACE enskog:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/enskog)
+configure_package_config_file(cmake/enskogConfig.cmake.in ${CMAKE_BINARY_DIR}/enskogConfig.cmake
+                              INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/enskog
+                              PATH_VARS CMAKE_INSTALL_BINDIR)
+write_basic_package_version_file(${CMAKE_BINARY_DIR}/enskogConfigVersion.cmake COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_BINARY_DIR}/enskogConfig.cmake ${CMAKE_BINARY_DIR}/enskogConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/enskog)
 
 if(ENSKOG_BUILD_TESTS)
   enable_testing()

@@ -1,6 +1,17 @@
 file(GLOB_RECURSE ENSKOG_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/enskog/*.cpp)
 add_library(enskog_lib STATIC ${ENSKOG_SOURCES})
-target_include_directories(enskog_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/generated)
+# Installed as libenskog.a and exported as enskog::enskog (cmake/enskogConfig.cmake.in).
+set_target_properties(enskog_lib PROPERTIES OUTPUT_NAME enskog EXPORT_NAME enskog)
+add_library(enskog::enskog ALIAS enskog_lib)
+target_include_directories(enskog_lib PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
+                                             $<BUILD_INTERFACE:${CMAKE_BINARY_DIR}/generated>
+                                             $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(enskog_lib PUBLIC OpenMP::OpenMP_CXX fmt::fmt nlohmann_json::nlohmann_json PkgConfig::TOMLPP)
 # errno from sqrt is never read; without it every sqrt carries a branch to libm.
 target_compile_options(enskog_lib PRIVATE -Wall -Wextra -Wpedantic -fno-math-errno)
+
+install(TARGETS enskog_lib EXPORT enskogTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/enskog DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING
+        PATTERN "*.hpp")
+install(FILES ${CMAKE_BINARY_DIR}/generated/enskog/core/version.hpp
+        DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/enskog/core)

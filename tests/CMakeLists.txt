@@ -30,3 +30,12 @@ set_tests_properties(validation.reproduce_ye2005_quick PROPERTIES LABELS validat
 enskog_test_suite(enskog_validation_tests validation FIXTURES_REQUIRED ye2005_quick)
 add_dependencies(enskog_validation_tests enskog)
 add_dependencies(enskog_unit_tests enskog)
+# cmake --install and find_package(enskog) from a consumer project (about 10 s: it
+# compiles the consumer). Not in sanitizer builds, whose library needs the sanitizer's
+# link flags in every consumer.
+if(NOT CMAKE_EXE_LINKER_FLAGS MATCHES "sanitize")
+  add_test(NAME install.find_package_consumer
+           COMMAND ${CMAKE_SOURCE_DIR}/tests/install/check_install.sh ${CMAKE_BINARY_DIR}
+                   ${CMAKE_BINARY_DIR}/install-check)
+  set_tests_properties(install.find_package_consumer PROPERTIES LABELS unit TIMEOUT 300)
+endif()

@@ -9,3 +9,4 @@ if(ENSKOG_MPI)
 endif()
 # The executable sits at build/<preset>/enskog.
 set_target_properties(enskog PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+install(TARGETS enskog RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
