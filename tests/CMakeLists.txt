@@ -39,3 +39,6 @@ if(NOT CMAKE_EXE_LINKER_FLAGS MATCHES "sanitize")
                    ${CMAKE_BINARY_DIR}/install-check)
   set_tests_properties(install.find_package_consumer PROPERTIES LABELS unit TIMEOUT 300)
 endif()
+# README.md's command reference is what the program's --help prints.
+add_test(NAME readme.help_matches COMMAND ${CMAKE_SOURCE_DIR}/scripts/readme-help --check $<TARGET_FILE:enskog>)
+set_tests_properties(readme.help_matches PROPERTIES LABELS unit)
