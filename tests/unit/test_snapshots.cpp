@@ -275,8 +275,9 @@ TEST(Snapshots, HardRunFinalSnapshotOnlyByDefault) {
 // then resumed: every snapshot file as in the uninterrupted run.
 TEST(Snapshots, ResumeNeitherDuplicatesNorLosesFrames) {
   const fs::path dir = test_dir("resume");
-  const RunConfig config = parse_run_config(toml::parse(hard_config),
-                                            {"measure.snapshot_interval=0.25", "measure.snapshot_format=\"both\""});
+  const RunConfig config = parse_run_config(
+      toml::parse(hard_config),
+      {"measure.snapshot_interval=0.25", "measure.snapshot_format=\"both\"", "measure.bond_order_interval=0.5"});
   run(config, dir / "full");
   const fs::path part = dir / "part";
   const pid_t pid = ::fork();
@@ -317,6 +318,11 @@ TEST(Snapshots, ResumeNeitherDuplicatesNorLosesFrames) {
   EXPECT_FALSE(fs::exists(part / "snapshots" / "frame_000013.vtp"));
   EXPECT_FALSE(fs::exists(part / "snapshots" / "frame_000020.vtp"));
   EXPECT_EQ(read(part / "timeseries.csv"), read(dir / "full" / "timeseries.csv"));
+  // The bond order (another observer that only reads the System) resumes alike.
+  const std::string bond_order = read(dir / "full" / "bond_order.csv");
+  EXPECT_EQ(std::count(bond_order.begin(), bond_order.end(), '\n'), 8)  // header, t = 0, 0.5, ... 3.0
+      << bond_order;
+  EXPECT_EQ(read(part / "bond_order.csv"), read(dir / "full" / "bond_order.csv"));
 
   // Resuming the finished run writes the final snapshot again, not once more.
   run(config, part, true);

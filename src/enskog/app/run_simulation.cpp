@@ -18,6 +18,7 @@
 #include "enskog/core/version.hpp"
 #include "enskog/init/initial_state.hpp"
 #include "enskog/io/atomic_file.hpp"
+#include "enskog/measure/bond_order_observer.hpp"
 #include "enskog/measure/rdf_observer.hpp"
 #include "enskog/measure/snapshot_observer.hpp"
 #include "enskog/measure/thermo_observer.hpp"
@@ -152,6 +153,9 @@ nlohmann::json run_simulation(const RunConfig& config, const RunOptions& options
     snapshots.vtp = config.measure.snapshot_format != "xyz";
     snapshots.final = config.measure.snapshot_final;
     observers.push_back(std::make_unique<SnapshotObserver>(options.out_dir, snapshots, system, options.resume));
+  }
+  if (config.measure.bond_order_interval > 0.0) {
+    observers.push_back(std::make_unique<BondOrderObserver>(config.measure.bond_order_interval));
   }
   if (resume) restore_observers(*resume, observers);
 

@@ -5,6 +5,7 @@
 #include <set>
 #include <sstream>
 
+#include "enskog/analysis/bond_order.hpp"
 #include "enskog/contact/spring_dashpot.hpp"
 #include "enskog/core/error.hpp"
 #include "enskog/core/names.hpp"
@@ -344,6 +345,11 @@ void validate(const RunConfig& c, const KeyReader& keys) {
           "measure.snapshot_interval", render(mea.snapshot_interval),
           "gives more than 1e6 snapshots over the run (" + render(run.equilibration_time + run.time) +
               " time units); make it larger");
+  require(std::isfinite(mea.bond_order_interval) && mea.bond_order_interval >= 0.0, "measure.bond_order_interval",
+          render(mea.bond_order_interval), "must be >= 0 (simulated time; 0: no bond order)");
+  require(mea.bond_order_interval == 0.0 || (run.equilibration_time + run.time) / mea.bond_order_interval <= 1.0e5,
+          "measure.bond_order_interval", render(mea.bond_order_interval),
+          "gives more than 1e5 bond-order samples over the run; make it larger");
   require(one_of(mea.snapshot_format, snapshot_format_names()), "measure.snapshot_format",
           "\"" + mea.snapshot_format + "\"", "must be one of " + quoted_list(snapshot_format_names()));
   // The box must hold the neighbour search: L/2 >= interaction range + skin.
@@ -354,6 +360,11 @@ void validate(const RunConfig& c, const KeyReader& keys) {
               ") must be at least twice the interaction range + skin (" + render(range) + ")");
   require(std::isfinite(mea.rdf_max) && mea.rdf_max >= 0.0 && mea.rdf_max <= 0.5 * length, "measure.rdf_max",
           render(mea.rdf_max), "must be in [0, L/2 = " + render(0.5 * length) + "] (0: min(3 d, L/2))");
+  const double bond_cutoff = BondOrderSettings{}.cutoff_over_diameter * units::diameter;
+  require(mea.bond_order_interval == 0.0 || length >= 2.0 * bond_cutoff, "measure.bond_order_interval",
+          render(mea.bond_order_interval),
+          "needs a box (L = " + render(length) + ") at least twice the bond cutoff (" + render(bond_cutoff) +
+              "): more particles, or 0");
 }
 
 }  // namespace
@@ -408,6 +419,7 @@ RunConfig parse_run_config(toml::table table, const std::vector<std::string>& ov
   keys.read("measure.snapshot_interval", c.measure.snapshot_interval);
   keys.read("measure.snapshot_format", c.measure.snapshot_format);
   keys.read("measure.snapshot_final", c.measure.snapshot_final);
+  keys.read("measure.bond_order_interval", c.measure.bond_order_interval);
   keys.reject_unknown();
   resolve_model_keys(c, keys);
   validate(c, keys);
@@ -493,7 +505,8 @@ toml::table RunConfig::to_toml() const {
                               {"rdf_every", measure.rdf_every},
                               {"snapshot_interval", measure.snapshot_interval},
                               {"snapshot_format", measure.snapshot_format},
-                              {"snapshot_final", measure.snapshot_final}}},
+                              {"snapshot_final", measure.snapshot_final},
+                              {"bond_order_interval", measure.bond_order_interval}}},
   };
 }
 

@@ -81,6 +81,9 @@ struct MeasureSettings {
   double snapshot_interval = 0.0;
   std::string snapshot_format = "xyz";  // "xyz", "vtp" or "both"
   bool snapshot_final = true;
+  // Bond-orientational order (Q6, crystal-like fraction: measure/bond_order_observer.hpp)
+  // every bond_order_interval of simulated time; 0: none.
+  double bond_order_interval = 0.0;
 };
 std::vector<std::string> init_velocity_names();
 std::vector<std::string> snapshot_format_names();

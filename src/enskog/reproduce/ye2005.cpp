@@ -149,11 +149,15 @@ std::vector<NamedPoint> study_points(const Study& s) {
     for (const double phi : {0.40, 0.45, 0.55, 0.60}) {
       auto v = soft_point(phi, 0.9, "fcc", driver, eq_series, s.series_time - eq_series);
       v.emplace_back("measure.histogram_times", "[0.0, 25.0, 35.0]");
+      v.emplace_back("measure.bond_order_interval", num(s.series_time / 12.0));
       add("fig05/" + driver + "_phi=" + p2(phi), std::move(v));
     }
     for (const double phi : {0.54, 0.60}) {
-      add("fig07/" + driver + "_phi=" + p2(phi),
-          soft_point(phi, 0.9, "random", driver, eq_series, s.series_time - eq_series));
+      // The bond order tells crystallisation (the stable phase above phi = 0.545) from
+      // the clustering collapse of rescaled systems.
+      auto v = soft_point(phi, 0.9, "random", driver, eq_series, s.series_time - eq_series);
+      v.emplace_back("measure.bond_order_interval", num(s.series_time / 12.0));
+      add("fig07/" + driver + "_phi=" + p2(phi), std::move(v));
     }
   }
   for (const double e : {0.9, 1.0}) {
@@ -560,6 +564,8 @@ FigureReport figure_series(const Context& c, int number, const std::vector<doubl
   double worst_change = 0.0;  // random acceleration, the largest |change|
   ToleranceCheck hold(0.03);
   bool complete = true;
+  double crystallising_at_060 = 0.0;  // Fig 7, random acceleration: gain of the crystal-like fraction
+  double drift_at_060 = 0.0;
   const char* drivers[2] = {"rescale", "random_acceleration"};
   for (int d = 0; d < 2; ++d) {
     Panel p{fmt::format("({}) {}", d == 0 ? 'a' : 'b', d == 0 ? "rescaling" : "random acceleration"),
@@ -589,8 +595,20 @@ FigureReport figure_series(const Context& c, int number, const std::vector<doubl
       if (!early.ok() || !late.ok()) continue;
       const double change = late.mean / early.mean - 1.0;
       const double sigma = std::hypot(late.err, early.err) / early.mean;
-      evidence[d] += fmt::format("phi = {:.2f}: y {:.2f} -> {:.2f} ({}, {:.1f} sigma); ", phi, early.mean, late.mean,
-                                 pct(change), change / sigma);
+      std::string order;
+      if (std::filesystem::exists(dir / "bond_order.csv")) {
+        const CsvTable bo(dir / "bond_order.csv");
+        const auto& crystal = bo.column("crystal_fraction");
+        if (!crystal.empty()) {
+          order = fmt::format(", crystal-like {:.1f} % -> {:.1f} %", 100.0 * crystal.front(), 100.0 * crystal.back());
+          if (number == 7 && d == 1 && phi > 0.59) {
+            crystallising_at_060 = crystal.back() - crystal.front();
+            drift_at_060 = change;
+          }
+        }
+      }
+      evidence[d] += fmt::format("phi = {:.2f}: y {:.2f} -> {:.2f} ({}, {:.1f} sigma{}); ", phi, early.mean, late.mean,
+                                 pct(change), change / sigma, order);
       if (d == 0 && phi >= 0.54 && change < 0.0 && -change > 3.0 * sigma) worst_drop = std::max(worst_drop, -change);
       if (d == 1) {
         worst_change = std::max(worst_change, std::abs(change));
@@ -608,7 +626,8 @@ FigureReport figure_series(const Context& c, int number, const std::vector<doubl
   r.conditions = fmt::format(
       "e = 0.9, K = 7e4, T = 1, N = 500, {} start; {} time units; the amplitude of the random "
       "acceleration is tuned during the first {} and then held. Plateau window t in [{:.0f}, "
-      "{:.0f}], end window [{:.0f}, {:.0f}]; curves averaged over one time unit.",
+      "{:.0f}], end window [{:.0f}, {:.0f}]; curves averaged over one time unit. Crystal-like fractions "
+      "(ten Wolde et al. 1996: q6 bonds within 1.4 d, 7 or more connections) at the start and the end.",
       init, total, 0.25 * total, plateau_begin * total, plateau_end * total, end_begin * total, total);
   r.findings.push_back(
       {"with rescaling, dense inelastic systems (phi >= 0.54) leave their plateau: y falls",
@@ -621,10 +640,13 @@ FigureReport figure_series(const Context& c, int number, const std::vector<doubl
                         evidence[1] + fmt::format("largest |change| {:.1f} %; ", 100.0 * worst_change) + hold.summary(),
                         complete ? hold.verdict() : Verdict::not_reproduced});
   if (number == 7 && worst_change >= 0.03) {
-    r.note =
-        "The random-acceleration run at phi = 0.60 from a random start drifts down slowly and steadily (no "
-        "collapse, T held): most likely structural relaxation of the dense random packing, which sits above the "
-        "freezing point (0.494); the rescaled runs instead lose nearly all of y.";
+    r.note = fmt::format(
+        "The random-acceleration run at phi = 0.60 from a random start drifts ({}) slowly and steadily, without "
+        "a collapse, while its crystal-like fraction (ten Wolde's q6 criterion, measure.bond_order_interval) "
+        "grows by {:.1f} percentage points: the random packing, above the melting point of hard spheres "
+        "(0.545), is crystallising toward its stable solid, whose y is lower (Fig 3). The rescaled runs instead "
+        "lose nearly all of y. The paper saw no drift within its (unstated) run time.",
+        pct(drift_at_060), 100.0 * crystallising_at_060);
   }
   if (worst_drop < 0.05) {
     r.note =
