@@ -18,15 +18,13 @@
 #include <vector>
 
 #include "enskog/app/run_checkpoint.hpp"
+#include "enskog/app/run_observers.hpp"
 #include "enskog/app/run_simulation.hpp"
 #include "enskog/core/error.hpp"
 #include "enskog/core/version.hpp"
 #include "enskog/drive/registry.hpp"
 #include "enskog/io/checkpoint.hpp"
 #include "enskog/io/run_config.hpp"
-#include "enskog/measure/rdf_observer.hpp"
-#include "enskog/measure/thermo_observer.hpp"
-#include "enskog/measure/velocity_histogram_observer.hpp"
 #include "enskog/sweep/sweep_spec.hpp"
 
 namespace enskog::fuzz {
@@ -93,17 +91,8 @@ inline void read_run_checkpoint(const std::filesystem::path& dir) {
   const RunConfig config = checkpoint_config(dir);
   CheckpointReader in = open_run_checkpoint(dir, config);
   const System system = restore_system(in);
-  std::vector<std::unique_ptr<Observer>> observers;
-  observers.push_back(std::make_unique<ThermoObserver>(dir / "timeseries.csv", config.hard(), true));
-  observers.push_back(std::make_unique<VelocityHistogramObserver>(
-      config.measure.histogram_times, static_cast<int>(config.measure.histogram_bins), system.mass));
-  if (config.measure.rdf_every > 0) {
-    const double rdf_max = config.measure.rdf_max > 0.0 ? config.measure.rdf_max
-                                                        : std::min(3.0 * system.diameter, 0.5 * system.box.length());
-    observers.push_back(std::make_unique<RdfObserver>(rdf_max, static_cast<int>(config.measure.rdf_bins),
-                                                      static_cast<int>(config.measure.rdf_every)));
-  }
-  restore_observers(in, observers);
+  RunObservers observers = make_run_observers(config, system, dir, true);
+  restore_observers(in, observers.all);
   if (config.hard()) {
     in.expect_tag("hard_run");
     for (int i = 0; i < 6; ++i) (void)in.get<std::uint64_t>();

@@ -14,15 +14,12 @@
 #include "enskog/app/model_registry.hpp"
 #include "enskog/app/run_checkpoint.hpp"
 #include "enskog/app/run_context.hpp"
+#include "enskog/app/run_observers.hpp"
 #include "enskog/core/error.hpp"
 #include "enskog/core/version.hpp"
 #include "enskog/init/initial_state.hpp"
 #include "enskog/io/atomic_file.hpp"
-#include "enskog/measure/bond_order_observer.hpp"
-#include "enskog/measure/rdf_observer.hpp"
-#include "enskog/measure/snapshot_observer.hpp"
 #include "enskog/measure/thermo_observer.hpp"
-#include "enskog/measure/velocity_histogram_observer.hpp"
 
 namespace enskog {
 
@@ -134,29 +131,9 @@ nlohmann::json run_simulation(const RunConfig& config, const RunOptions& options
     write_file_atomically(options.out_dir / "config.toml", resolved_config_text(config));
   }
 
-  auto thermo = std::make_unique<ThermoObserver>(options.out_dir / "timeseries.csv", config.hard(), options.resume);
-  ThermoObserver& thermo_ref = *thermo;
-  std::vector<std::unique_ptr<Observer>> observers;
-  observers.push_back(std::move(thermo));
-  observers.push_back(std::make_unique<VelocityHistogramObserver>(
-      config.measure.histogram_times, static_cast<int>(config.measure.histogram_bins), system.mass));
-  const double rdf_max = config.measure.rdf_max > 0.0 ? config.measure.rdf_max
-                                                      : std::min(3.0 * system.diameter, 0.5 * system.box.length());
-  if (config.measure.rdf_every > 0) {
-    observers.push_back(std::make_unique<RdfObserver>(rdf_max, static_cast<int>(config.measure.rdf_bins),
-                                                      static_cast<int>(config.measure.rdf_every)));
-  }
-  if (config.measure.snapshot_interval > 0.0 || config.measure.snapshot_final) {
-    SnapshotSettings snapshots;
-    snapshots.interval = config.measure.snapshot_interval;
-    snapshots.xyz = config.measure.snapshot_format != "vtp";
-    snapshots.vtp = config.measure.snapshot_format != "xyz";
-    snapshots.final = config.measure.snapshot_final;
-    observers.push_back(std::make_unique<SnapshotObserver>(options.out_dir, snapshots, system, options.resume));
-  }
-  if (config.measure.bond_order_interval > 0.0) {
-    observers.push_back(std::make_unique<BondOrderObserver>(config.measure.bond_order_interval));
-  }
+  RunObservers run_observers = make_run_observers(config, system, options.out_dir, options.resume);
+  std::vector<std::unique_ptr<Observer>>& observers = run_observers.all;
+  ThermoObserver& thermo_ref = *run_observers.thermo;
   if (resume) restore_observers(*resume, observers);
 
   nlohmann::json summary;

@@ -1,7 +1,7 @@
 // Measurements are observers: the run loop hands each of them a Sample every
 // sample_every steps (soft) or sample_interval (hard), and at the end each writes its files and its part of
 // summary.json. A new measurement is a new Observer subclass constructed in
-// app/run_simulation.cpp; it saves what it has accumulated into checkpoints.
+// make_run_observers (app/run_observers.cpp); it saves what it has accumulated into checkpoints.
 #pragma once
 
 #include <cstdint>

@@ -1,0 +1,38 @@
+#include "enskog/app/run_observers.hpp"
+
+#include <algorithm>
+
+#include "enskog/measure/bond_order_observer.hpp"
+#include "enskog/measure/rdf_observer.hpp"
+#include "enskog/measure/snapshot_observer.hpp"
+#include "enskog/measure/velocity_histogram_observer.hpp"
+
+namespace enskog {
+
+RunObservers make_run_observers(const RunConfig& config, const System& system, const std::filesystem::path& out_dir,
+                                bool resuming) {
+  RunObservers observers;
+  auto thermo = std::make_unique<ThermoObserver>(out_dir / "timeseries.csv", config.hard(), resuming);
+  observers.thermo = thermo.get();
+  observers.all.push_back(std::move(thermo));
+  const MeasureSettings& m = config.measure;
+  observers.all.push_back(
+      std::make_unique<VelocityHistogramObserver>(m.histogram_times, static_cast<int>(m.histogram_bins), system.mass));
+  if (m.rdf_every > 0) {
+    const double rdf_max = m.rdf_max > 0.0 ? m.rdf_max : std::min(3.0 * system.diameter, 0.5 * system.box.length());
+    observers.all.push_back(
+        std::make_unique<RdfObserver>(rdf_max, static_cast<int>(m.rdf_bins), static_cast<int>(m.rdf_every)));
+  }
+  if (m.snapshot_interval > 0.0 || m.snapshot_final) {
+    SnapshotSettings snapshots;
+    snapshots.interval = m.snapshot_interval;
+    snapshots.xyz = m.snapshot_format != "vtp";
+    snapshots.vtp = m.snapshot_format != "xyz";
+    snapshots.final = m.snapshot_final;
+    observers.all.push_back(std::make_unique<SnapshotObserver>(out_dir, snapshots, system, resuming));
+  }
+  if (m.bond_order_interval > 0.0) observers.all.push_back(std::make_unique<BondOrderObserver>(m.bond_order_interval));
+  return observers;
+}
+
+}  // namespace enskog
