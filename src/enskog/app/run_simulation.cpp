@@ -90,6 +90,27 @@ void require_memory_for(std::int64_t n_particles) {
 
 }  // namespace
 
+System initial_system(const RunConfig& config) {
+  const auto seed = static_cast<std::uint64_t>(config.run.seed);
+  InitOptions init;
+  init.seed = seed;
+  init.file = config.system.init_file;
+  init.hard_spheres = config.hard();
+  InitialState start = make_initial_state(config.system.init, static_cast<std::size_t>(config.system.n_particles),
+                                          config.system.phi, units::diameter, init);
+  if (config.system.init == "file" && config.system.init_velocities == "file" && !start.has_velocities) {
+    throw Error("system.init_velocities", "\"file\"",
+                "the last frame of system.init_file = \"" + config.system.init_file +
+                    "\" has no velo:R:3 column (use \"auto\" or \"maxwell\")");
+  }
+  // Velocities of the init file (system.init_velocities "auto" or "file") are taken as
+  // they are; all other starts get a Maxwellian at the target temperature.
+  if (!start.has_velocities || config.system.init_velocities == "maxwell") {
+    assign_maxwell_velocities(start.system, config.drive.temperature, seed);
+  }
+  return std::move(start.system);
+}
+
 nlohmann::json run_simulation(const RunConfig& config, const RunOptions& options) {
   const ModelRunner run_model = model_runner(config.system.model);
   require_memory_for(config.system.n_particles);
@@ -103,33 +124,13 @@ nlohmann::json run_simulation(const RunConfig& config, const RunOptions& options
       throw Error("output directory '" + options.out_dir.string() + "' is not writable");
     }
   } else {
-    InitOptions init;
-    init.seed = seed;
-    init.file = config.system.init_file;
-    init.hard_spheres = config.hard();
-    const auto place = [&] {
-      return make_initial_state(config.system.init, static_cast<std::size_t>(config.system.n_particles),
-                                config.system.phi, units::diameter, init);
-    };
     // An init file is read (and a bad one refused) before the output directory is made;
     // the other placers may take a while, so they run after its checks.
-    std::optional<InitialState> start;
-    if (config.system.init == "file") {
-      start = place();
-      if (config.system.init_velocities == "file" && !start->has_velocities) {
-        throw Error("system.init_velocities", "\"file\"",
-                    "the last frame of system.init_file = \"" + config.system.init_file +
-                        "\" has no velo:R:3 column (use \"auto\" or \"maxwell\")");
-      }
-    }
+    std::optional<System> start;
+    if (config.system.init == "file") start = initial_system(config);
     prepare_output_directory(options.out_dir, options.force);
-    if (!start) start = place();
-    system = std::move(start->system);
-    // Velocities of the init file (system.init_velocities "auto" or "file") are taken as
-    // they are; all other starts get a Maxwellian at the target temperature.
-    if (!start->has_velocities || config.system.init_velocities == "maxwell") {
-      assign_maxwell_velocities(system, config.drive.temperature, seed);
-    }
+    if (!start) start = initial_system(config);
+    system = std::move(*start);
     write_file_atomically(options.out_dir / "config.toml", resolved_config_text(config));
   }
 

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "enskog/contact/normal_contact_law.hpp"
+#include "enskog/core/system.hpp"
 #include "enskog/io/run_config.hpp"
 
 namespace enskog {
@@ -18,6 +19,11 @@ struct RunOptions {
   bool progress = false;  // print a progress line to stderr
   bool resume = false;    // continue from out_dir's checkpoint (see run_checkpoint.hpp)
 };
+
+// The state a new run of config starts from (positions of system.init with run.seed,
+// velocities from the init file or Maxwellian at drive.temperature), before the
+// engine's first force evaluation; `enskog export lammps` writes the same state.
+System initial_system(const RunConfig& config);
 
 // Returns the summary that was written to out_dir/summary.json. With options.resume the
 // run continues from out_dir/checkpoint.bin, which must have been written with config.
