@@ -27,3 +27,14 @@ set_tests_properties(validation.reproduce_ye2005_quick PROPERTIES LABELS validat
 enskog_test_suite(enskog_validation_tests validation FIXTURES_REQUIRED ye2005_quick)
 add_dependencies(enskog_validation_tests enskog)
 add_dependencies(enskog_unit_tests enskog)
+# The LAMMPS cross-check (label validation, but not part of the ye2005_quick fixture): its
+# own executable, tests that skip themselves where LAMMPS (lmp) is not installed. Each
+# runs enskog and LAMMPS side by side, so it counts as two processors.
+add_executable(enskog_lammps_tests validation/lammps/test_lammps_crosscheck.cpp)
+target_link_libraries(enskog_lammps_tests PRIVATE enskog_lib GTest::gtest_main)
+target_compile_definitions(enskog_lammps_tests PRIVATE ENSKOG_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+                                                       ENSKOG_BINARY="$<TARGET_FILE:enskog>"
+                                                       ENSKOG_BUILD_DIR="${CMAKE_BINARY_DIR}")
+target_compile_options(enskog_lammps_tests PRIVATE -Wall -Wextra)
+gtest_discover_tests(enskog_lammps_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS validation PROCESSORS 2 TIMEOUT 600)
+add_dependencies(enskog_lammps_tests enskog)
