@@ -14,9 +14,10 @@
 //   (linear) under pair_style hybrid/overlay, tabulating F(r) and U(r) of enskog's law on
 //   the r^2 grid LAMMPS uses itself (RSQ, N equal to pair_style's N, so LAMMPS takes the
 //   values as they are, without splining), from r = d (1 - run.max_overlap), where both
-//   codes stop (enskog: an overlap above run.max_overlap; LAMMPS: "Pair distance < table
-//   inner cutoff"), to d + contact.cohesion_range, spaced at most contact.z0 in r so the
-//   kink at the inner cut-off Z0 is resolved.
+//   codes stop (enskog at its next sample: an overlap above run.max_overlap; LAMMPS at
+//   once: "Pair distance < table inner cutoff"), to d + contact.cohesion_range, spaced at
+//   most contact.z0 in r so the kink at the inner cut-off Z0 is resolved. Without
+//   cohesion LAMMPS does not check run.max_overlap.
 // - drive.kind = "rescale" (eqs 24-25): fix temp/rescale every step to drive.temperature
 //   with window 0 and fraction 1, on a compute temp with extra/dof 0: LAMMPS's T is then
 //   enskog's, 2 E_k / (3 N) with the total (not centre-of-mass) kinetic energy, and
@@ -28,10 +29,12 @@
 //   the rescale; in LAMMPS W = 3 V P_virial (compute pressure NULL virial), so
 //   y = P_virial V / (N T). Sampled by fix ave/time every run.sample_every steps on the
 //   same steps as enskog's measured samples (the multiples of sample_every after
-//   run.equilibration_steps), one run of equilibration + measured steps.
+//   run.equilibration_steps), over equilibration + measured steps. measure.* and
+//   run.threads have no counterpart.
 // Not exportable (enskog::Error naming the key, before anything is written): the hard
 // model, and drive.kind = "random_acceleration" (eq 26's kicks of uniform random size
-// along random directions with a tuned amplitude have no LAMMPS fix).
+// along random directions with a tuned amplitude have no LAMMPS fix), and a contact.z0
+// that would need more than lammps_max_table_points.
 #pragma once
 
 #include <cstddef>
