@@ -34,6 +34,10 @@ void install_interrupt_handlers() {
 
 int pending_interrupt() { return received.load(std::memory_order_relaxed); }
 
+void request_interrupt(int signal) { received.store(signal, std::memory_order_relaxed); }
+
+void clear_interrupt() { received.store(0, std::memory_order_relaxed); }
+
 RunInterrupted::RunInterrupted(int signal, const std::filesystem::path& dir)
     : Error(std::string("interrupted by ") +
             (signal == SIGINT    ? "SIGINT"

@@ -14,6 +14,10 @@ namespace enskog {
 void install_interrupt_handlers();
 // The signal received and not yet handled, or 0.
 int pending_interrupt();
+// For an embedding that catches signals itself (the Python module): ask the running loops
+// to stop as if the signal had arrived, and forget a handled one before the next run.
+void request_interrupt(int signal);
+void clear_interrupt();
 
 // Thrown by a run loop after it wrote the checkpoint a signal asked for.
 class RunInterrupted : public Error {

@@ -33,9 +33,9 @@ CsvTable::CsvTable(const std::filesystem::path& path) : path_(path) {
   if (!in) throw Error("cannot read '" + path.string() + "'");
   std::string line;
   if (!std::getline(in, line)) throw Error("'" + path.string() + "' is empty (no header line)");
-  const auto names = split(line);
+  names_ = split(line);
   std::vector<std::vector<double>*> targets;
-  for (const auto& n : names) targets.push_back(&columns_[n]);
+  for (const auto& n : names_) targets.push_back(&columns_[n]);
   while (std::getline(in, line)) {
     if (line.empty()) continue;
     const auto cells = split(line);

@@ -15,12 +15,15 @@ class CsvTable {
   explicit CsvTable(const std::filesystem::path& path);
 
   [[nodiscard]] bool has(const std::string& name) const { return columns_.contains(name); }
+  // The column names in the order of the header line.
+  [[nodiscard]] const std::vector<std::string>& names() const { return names_; }
   // Throws enskog::Error naming the file and the column if it is absent.
   [[nodiscard]] const std::vector<double>& column(const std::string& name) const;
   [[nodiscard]] std::size_t rows() const { return rows_; }
 
  private:
   std::filesystem::path path_;
+  std::vector<std::string> names_;
   std::map<std::string, std::vector<double>> columns_;
   std::size_t rows_ = 0;
 };
