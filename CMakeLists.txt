@@ -9,6 +9,7 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 option(ENSKOG_BUILD_TESTS "Build the test suite" ON)
 option(ENSKOG_BUILD_BENCH "Build the benchmarks" ON)
 option(ENSKOG_FUZZ "Build the libFuzzer targets in fuzz/ (clang only; see the fuzz preset)" OFF)
+option(ENSKOG_BUILD_PYTHON "Build the Python module enskog (python/; needs pybind11-dev, python3-dev, python3-numpy)" ON)
 
 # The hot loops need SSE4 (x86-64-v2, every x86-64 CPU since 2009) to vectorise the soft
 # engine's displacement checks; the hard engine's collision prediction runs 4 spheres at
@@ -46,8 +47,29 @@ if(NOT ENSKOG_GIT_VERSION)
 endif()
 configure_file(src/enskog/core/version.hpp.in ${CMAKE_BINARY_DIR}/generated/enskog/core/version.hpp @ONLY)
 
+if(ENSKOG_BUILD_PYTHON)
+  # Debian's interpreter, which has python3-numpy and python3-pytest, not whichever
+  # python3 comes first on PATH (a pyenv one may, without numpy). -DPython_EXECUTABLE=...
+  # picks another.
+  if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "Python interpreter the enskog module is built for")
+  endif()
+  set(PYBIND11_FINDPYTHON ON)
+  find_package(Python 3.8 COMPONENTS Interpreter Development.Module)
+  find_package(pybind11 2.6 CONFIG QUIET)
+  if(NOT Python_FOUND OR NOT pybind11_FOUND)
+    message(FATAL_ERROR "ENSKOG_BUILD_PYTHON needs pybind11 and the Python headers of ${Python_EXECUTABLE} "
+                        "(Debian: pybind11-dev python3-dev python3-numpy python3-pytest; scripts/setup installs them). "
+                        "Python found: ${Python_FOUND}, pybind11 found: ${pybind11_FOUND}. "
+                        "Configure with -DENSKOG_BUILD_PYTHON=OFF to build without the module.")
+  endif()
+endif()
+
 add_subdirectory(src)
 add_subdirectory(apps/enskog)
+if(ENSKOG_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()
 
 if(ENSKOG_BUILD_TESTS)
   enable_testing()
