@@ -27,3 +27,23 @@ set_tests_properties(validation.reproduce_ye2005_quick PROPERTIES LABELS validat
 enskog_test_suite(enskog_validation_tests validation FIXTURES_REQUIRED ye2005_quick)
 add_dependencies(enskog_validation_tests enskog)
 add_dependencies(enskog_unit_tests enskog)
+
+# The Python module's tests (tests/python, pytest), one CTest test per file, run by the
+# interpreter the module was built for with the build's python/ directory on PYTHONPATH.
+if(ENSKOG_BUILD_PYTHON)
+  execute_process(COMMAND ${Python_EXECUTABLE} -c "import numpy, pytest" RESULT_VARIABLE enskog_python_test_deps
+                  OUTPUT_QUIET ERROR_QUIET)
+  if(NOT enskog_python_test_deps EQUAL 0)
+    message(FATAL_ERROR "The Python tests need numpy and pytest for ${Python_EXECUTABLE} (Debian: python3-numpy "
+                        "python3-pytest; scripts/setup installs them); or configure with -DENSKOG_BUILD_PYTHON=OFF")
+  endif()
+  file(GLOB enskog_python_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/python/test_*.py)
+  foreach(test_file ${enskog_python_tests})
+    get_filename_component(test_name ${test_file} NAME_WE)
+    # No .pytest_cache or __pycache__ in the source tree.
+    add_test(NAME python.${test_name} COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${test_file}
+             WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+    set_tests_properties(python.${test_name} PROPERTIES LABELS unit TIMEOUT 300
+                         ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;PYTHONDONTWRITEBYTECODE=1")
+  endforeach()
+endif()
