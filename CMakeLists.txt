@@ -50,9 +50,13 @@ configure_file(src/enskog/core/version.hpp.in ${CMAKE_BINARY_DIR}/generated/ensk
 if(ENSKOG_BUILD_PYTHON)
   # Debian's interpreter, which has python3-numpy and python3-pytest, not whichever
   # python3 comes first on PATH (a pyenv one may, without numpy). -DPython_EXECUTABLE=...
-  # picks another.
-  if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
-    set(Python_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "Python interpreter the enskog module is built for")
+  # (or -DPython3_EXECUTABLE=...) picks another.
+  if(NOT DEFINED Python_EXECUTABLE)
+    if(DEFINED Python3_EXECUTABLE)
+      set(Python_EXECUTABLE ${Python3_EXECUTABLE} CACHE FILEPATH "Python interpreter the enskog module is built for")
+    elseif(EXISTS /usr/bin/python3)
+      set(Python_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "Python interpreter the enskog module is built for")
+    endif()
   endif()
   set(PYBIND11_FINDPYTHON ON)
   find_package(Python 3.8 COMPONENTS Interpreter Development.Module)

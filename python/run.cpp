@@ -135,14 +135,9 @@ Result run(const py::object& config_arg, const std::optional<fs::path>& out_dir_
   options.force = force;
   options.resume = resume;
   options.progress = progress;
-  if (out_dir_arg) {
-    options.out_dir = fs::absolute(*out_dir_arg);
-  } else if (resume) {
-    throw Error("resume=True needs out_dir, the directory of the run to continue");
-  } else {
-    const auto dir = py::module_::import("tempfile").attr("mkdtemp")(py::arg("prefix") = "enskog-run-");
-    options.out_dir = dir.cast<fs::path>();
-  }
+  if (resume && !out_dir_arg) throw Error("resume=True needs out_dir, the directory of the run to continue");
+  if (out_dir_arg) options.out_dir = fs::absolute(*out_dir_arg);
+  // The config is checked before a temporary directory is made for it.
   RunConfig config;
   if (!config_arg.is_none()) {
     config = to_config(config_arg, overrides);
@@ -151,6 +146,10 @@ Result run(const py::object& config_arg, const std::optional<fs::path>& out_dir_
     config = load_run_config(options.out_dir / "config.toml");
   } else {
     throw Error("enskog.run needs a config (an enskog.Config, a dict or a TOML file)");
+  }
+  if (!out_dir_arg) {
+    const auto dir = py::module_::import("tempfile").attr("mkdtemp")(py::arg("prefix") = "enskog-run-");
+    options.out_dir = dir.cast<fs::path>();
   }
   run_interruptibly(config, options);
   return load_result(options.out_dir);

@@ -4,6 +4,7 @@ rescaling, y of hard spheres against Hansen-Goos); the output directory; the GIL
 while a run goes on; Ctrl-C and resume; errors."""
 import _thread
 import json
+import tempfile
 import threading
 import time
 
@@ -113,11 +114,13 @@ def test_soft_run_from_a_config(tmp_path):
     assert (ts["max_overlap_over_d"] < SOFT_MAX_OVERLAP).all()
 
 
-def test_same_seed_same_run_and_a_temporary_default_directory():
+def test_same_seed_same_run_and_a_temporary_default_directory(tmp_path, monkeypatch):
+    monkeypatch.setattr(tempfile, "tempdir", str(tmp_path))  # where mkdtemp puts them
     short = {**HARD, "run": {**HARD["run"], "time": 20.0}}
     a = enskog.run(short)
     b = enskog.run(enskog.Config.from_dict(short))
-    assert a.out_dir != b.out_dir and a.out_dir.name.startswith("enskog-run-")
+    assert a.out_dir != b.out_dir and a.out_dir.parent == b.out_dir.parent == tmp_path
+    assert a.out_dir.name.startswith("enskog-run-")
     assert (a.out_dir / "timeseries.csv").read_bytes() == (b.out_dir / "timeseries.csv").read_bytes()
     c = enskog.run(short, overrides=["run.seed=4"])
     assert not np.array_equal(a.timeseries["y"], c.timeseries["y"])
@@ -131,7 +134,8 @@ def test_a_non_empty_directory_needs_force(tmp_path):
     assert enskog.run(short, tmp_path, force=True).summary["y"]["samples"] == 20
 
 
-def test_bad_input_to_run(tmp_path):
+def test_bad_input_to_run(tmp_path, monkeypatch):
+    monkeypatch.setattr(tempfile, "tempdir", str(tmp_path / "tmp"))  # must stay absent
     with pytest.raises(enskog.Error, match="contact.restitution"):
         enskog.run({"contact": {"restitution": 0.0}}, tmp_path / "a")
     assert not (tmp_path / "a").exists()  # refused before anything is written
@@ -145,6 +149,9 @@ def test_bad_input_to_run(tmp_path):
         enskog.run(42)
     with pytest.raises(enskog.Error, match="summary.json"):
         enskog.Result.load(tmp_path)
+    with pytest.raises(enskog.Error, match="system.phi"):
+        enskog.run({"system": {"phi": 0.8}})
+    assert not (tmp_path / "tmp").exists()  # no temporary directory made for a bad config
 
 
 # About a second on one core (550000 collisions per second): long enough to interrupt.
