@@ -60,11 +60,14 @@ if(ENSKOG_BUILD_PYTHON)
   endif()
   set(PYBIND11_FINDPYTHON ON)
   find_package(Python 3.8 COMPONENTS Interpreter Development.Module)
+  if(NOT Python_FOUND)
+    message(FATAL_ERROR "ENSKOG_BUILD_PYTHON: no Python interpreter with its headers at '${Python_EXECUTABLE}' "
+                        "(Debian: python3-dev; scripts/setup installs it). Configure with "
+                        "-DENSKOG_BUILD_PYTHON=OFF to build without the module.")
+  endif()
   find_package(pybind11 2.6 CONFIG QUIET)
-  if(NOT Python_FOUND OR NOT pybind11_FOUND)
-    message(FATAL_ERROR "ENSKOG_BUILD_PYTHON needs pybind11 and the Python headers of ${Python_EXECUTABLE} "
-                        "(Debian: pybind11-dev python3-dev python3-numpy python3-pytest; scripts/setup installs them). "
-                        "Python found: ${Python_FOUND}, pybind11 found: ${pybind11_FOUND}. "
+  if(NOT pybind11_FOUND)
+    message(FATAL_ERROR "ENSKOG_BUILD_PYTHON: pybind11 not found (Debian: pybind11-dev; scripts/setup installs it). "
                         "Configure with -DENSKOG_BUILD_PYTHON=OFF to build without the module.")
   endif()
 endif()
