@@ -10,6 +10,7 @@ option(ENSKOG_BUILD_TESTS "Build the test suite" ON)
 option(ENSKOG_BUILD_BENCH "Build the benchmarks" ON)
 option(ENSKOG_MPI "Spread sweeps over MPI ranks (mpirun -np R enskog sweep; OpenMPI, libopenmpi-dev)" ON)
 option(ENSKOG_FUZZ "Build the libFuzzer targets in fuzz/ (clang only; see the fuzz preset)" OFF)
+option(ENSKOG_BUILD_PYTHON "Build the Python module enskog (python/; needs pybind11-dev, python3-dev, python3-numpy)" ON)
 
 # The hot loops need SSE4 (x86-64-v2, every x86-64 CPU since 2009) to vectorise the soft
 # engine's displacement checks; the hard engine's collision prediction runs 4 spheres at
@@ -51,9 +52,37 @@ if(NOT ENSKOG_GIT_VERSION)
 endif()
 configure_file(src/enskog/core/version.hpp.in ${CMAKE_BINARY_DIR}/generated/enskog/core/version.hpp @ONLY)
 
+if(ENSKOG_BUILD_PYTHON)
+  # Debian's interpreter, which has python3-numpy and python3-pytest, not whichever
+  # python3 comes first on PATH (a pyenv one may, without numpy). -DPython_EXECUTABLE=...
+  # (or -DPython3_EXECUTABLE=...) picks another.
+  if(NOT DEFINED Python_EXECUTABLE)
+    if(DEFINED Python3_EXECUTABLE)
+      set(Python_EXECUTABLE ${Python3_EXECUTABLE} CACHE FILEPATH "Python interpreter the enskog module is built for")
+    elseif(EXISTS /usr/bin/python3)
+      set(Python_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "Python interpreter the enskog module is built for")
+    endif()
+  endif()
+  set(PYBIND11_FINDPYTHON ON)
+  find_package(Python 3.8 COMPONENTS Interpreter Development.Module)
+  if(NOT Python_FOUND)
+    message(FATAL_ERROR "ENSKOG_BUILD_PYTHON: no Python interpreter with its headers at '${Python_EXECUTABLE}' "
+                        "(Debian: python3-dev; scripts/setup installs it). Configure with "
+                        "-DENSKOG_BUILD_PYTHON=OFF to build without the module.")
+  endif()
+  find_package(pybind11 2.6 CONFIG QUIET)
+  if(NOT pybind11_FOUND)
+    message(FATAL_ERROR "ENSKOG_BUILD_PYTHON: pybind11 not found (Debian: pybind11-dev; scripts/setup installs it). "
+                        "Configure with -DENSKOG_BUILD_PYTHON=OFF to build without the module.")
+  endif()
+endif()
+
 include(GNUInstallDirs)
 add_subdirectory(src)
 add_subdirectory(apps/enskog)
+if(ENSKOG_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()
 
 # cmake --install: bin/enskog, lib/libenskog.a, include/enskog/, and the package config
 # that makes find_package(enskog) work (tests/install/ builds a consumer against it).
