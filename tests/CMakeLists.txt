@@ -14,7 +14,9 @@ function(enskog_test_suite name label)
 endfunction()
 
 enskog_test_suite(enskog_unit_tests unit)
-if(ENSKOG_MPI)
+# The mpirun test, not in sanitizer builds: OpenMPI's own allocations at exit would count
+# as leaks of the sanitized enskog.
+if(ENSKOG_MPI AND NOT CMAKE_EXE_LINKER_FLAGS MATCHES "sanitize")
   target_compile_definitions(enskog_unit_tests PRIVATE ENSKOG_MPIEXEC="${MPIEXEC_EXECUTABLE}")
 endif()
 enskog_test_suite(enskog_physics_tests physics)
