@@ -1,7 +1,12 @@
-// Shared helpers of the test suites: reading the reference tables in reference/ and
-// building small systems by hand.
+// Shared helpers of the test suites: reading files and the reference tables in
+// reference/, scratch directories, and running the enskog executable.
 #pragma once
 
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -18,6 +23,31 @@ inline std::string read_text(const std::string& path) {
   s << in.rdbuf();
   return s.str();
 }
+
+// An empty scratch directory, temp/enskog_<name>_<pid> (the pid keeps parallel ctest
+// processes apart).
+inline std::filesystem::path fresh_test_dir(const std::string& name) {
+  const auto dir = std::filesystem::temp_directory_path() / ("enskog_" + name + "_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  return dir;
+}
+
+#ifdef ENSKOG_BINARY
+// Runs the enskog executable with args (through the shell) with stdout and stderr into
+// log; returns its exit status (128 + the signal if one killed it) and, with output, the
+// log's text.
+inline int run_enskog(const std::string& args, const std::filesystem::path& log, std::string* output = nullptr) {
+  const int status = std::system((std::string(ENSKOG_BINARY) + " " + args + " > '" + log.string() + "' 2>&1").c_str());
+  if (output != nullptr) *output = read_text(log.string());
+  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+}
+// The same with a log in the temporary directory, one per test process.
+inline int run_enskog(const std::string& args, std::string* output = nullptr) {
+  return run_enskog(
+      args, std::filesystem::temp_directory_path() / ("enskog_test_" + std::to_string(::getpid()) + ".log"), output);
+}
+#endif
 
 // A CSV reference table: column name -> values.
 class ReferenceTable {

@@ -21,25 +21,17 @@
 #include <thread>
 #include <vector>
 
+#include "../test_support.hpp"
+
 extern char** environ;
 
 namespace {
 
 namespace fs = std::filesystem;
 
-std::string read(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+std::string read(const fs::path& p) { return enskog::testing::read_text(p.string()); }
 
-fs::path test_dir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("enskog_ckpt_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
+fs::path test_dir(const std::string& name) { return enskog::testing::fresh_test_dir("ckpt_" + name); }
 
 // Runs enskog with args (no shell), output to dir/log; returns the exit status.
 int run(const std::vector<std::string>& args, const fs::path& log, std::string* output = nullptr) {

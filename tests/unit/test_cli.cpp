@@ -17,18 +17,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-int run(const std::string& args, std::string* output = nullptr) {
-  // One log per process: ctest runs the tests of this file in parallel.
-  const fs::path log = fs::temp_directory_path() / ("enskog_cli_test_" + std::to_string(::getpid()) + ".log");
-  const int status = std::system((std::string(ENSKOG_BINARY) + " " + args + " > " + log.string() + " 2>&1").c_str());
-  if (output != nullptr) {
-    std::ifstream in(log);
-    std::stringstream s;
-    s << in.rdbuf();
-    *output = s.str();
-  }
-  return WEXITSTATUS(status);
-}
+int run(const std::string& args, std::string* output = nullptr) { return enskog::testing::run_enskog(args, output); }
 
 TEST(Cli, ShortRunWritesTheDocumentedOutputs) {
   const fs::path out = fs::temp_directory_path() / "enskog_cli_run";

@@ -29,12 +29,7 @@ namespace {
 namespace fs = std::filesystem;
 using enskog::testing::read_text;
 
-int run(const std::string& args, std::string* output = nullptr) {
-  const fs::path log = fs::temp_directory_path() / ("enskog_export_test_" + std::to_string(::getpid()) + ".log");
-  const int status = std::system((std::string(ENSKOG_BINARY) + " " + args + " > " + log.string() + " 2>&1").c_str());
-  if (output != nullptr) *output = read_text(log.string());
-  return WEXITSTATUS(status);
-}
+int run(const std::string& args, std::string* output = nullptr) { return enskog::testing::run_enskog(args, output); }
 
 fs::path fresh_dir(const std::string& name) {
   const fs::path dir = fs::temp_directory_path() / (name + "_" + std::to_string(::getpid()));

@@ -18,6 +18,7 @@
 #include <string>
 #include <vector>
 
+#include "../test_support.hpp"
 #include "enskog/app/interrupt.hpp"
 #include "enskog/app/run_checkpoint.hpp"
 #include "enskog/app/run_simulation.hpp"
@@ -30,19 +31,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string read(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+std::string read(const fs::path& p) { return enskog::testing::read_text(p.string()); }
 
-fs::path test_dir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("enskog_snap_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
+fs::path test_dir(const std::string& name) { return enskog::testing::fresh_test_dir("snap_" + name); }
 
 RunConfig config_of(const std::string& text) { return parse_run_config(toml::parse(text)); }
 

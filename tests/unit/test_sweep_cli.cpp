@@ -28,12 +28,7 @@ namespace fs = std::filesystem;
 
 std::string read(const fs::path& p) { return enskog::testing::read_text(p.string()); }
 
-int run(const std::string& args, std::string* output = nullptr) {
-  const fs::path log = fs::temp_directory_path() / ("enskog_sweep_test_" + std::to_string(::getpid()) + ".log");
-  const int status = std::system((std::string(ENSKOG_BINARY) + " " + args + " > " + log.string() + " 2>&1").c_str());
-  if (output != nullptr) *output = read(log);
-  return WEXITSTATUS(status);
-}
+int run(const std::string& args, std::string* output = nullptr) { return enskog::testing::run_enskog(args, output); }
 
 // A sweep of 6 short points (about 0.1 s each; steps = 120000 makes them 0.3 s).
 fs::path write_sweep(const fs::path& dir, int steps = 40000) {
