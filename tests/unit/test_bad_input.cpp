@@ -13,6 +13,8 @@
 #include <string>
 #include <vector>
 
+#include "../test_support.hpp"
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -182,15 +184,12 @@ TEST(BadInputMemory, NBeyondThisMachinesMemoryIsRefusedBeforeAllocating) {
   fs::create_directories(dir);
   std::ofstream(dir / "input.toml") << "[system]\ninit = \"random\"\nn_particles = " << static_cast<long long>(n)
                                     << "\n";
-  const std::string command = std::string(ENSKOG_BINARY) + " run " + (dir / "input.toml").string() + " --quiet --out " +
-                              (dir / "out").string() + " > " + (dir / "log.txt").string() + " 2>&1";
-  const int status = WEXITSTATUS(std::system(command.c_str()));
-  std::ifstream in(dir / "log.txt");
-  std::stringstream log;
-  log << in.rdbuf();
-  EXPECT_EQ(status, 2) << log.str();
-  EXPECT_NE(log.str().find("system.n_particles"), std::string::npos) << log.str();
-  EXPECT_NE(log.str().find("GB of memory"), std::string::npos) << log.str();
+  std::string log;
+  const int status = enskog::testing::run_enskog(
+      "run " + (dir / "input.toml").string() + " --quiet --out " + (dir / "out").string(), dir / "log.txt", &log);
+  EXPECT_EQ(status, 2) << log;
+  EXPECT_NE(log.find("system.n_particles"), std::string::npos) << log;
+  EXPECT_NE(log.find("GB of memory"), std::string::npos) << log;
   EXPECT_FALSE(fs::exists(dir / "out"));
 }
 

@@ -27,11 +27,10 @@ Outcome run(const std::string& name, const std::string& config) {
   fs::remove_all(dir);
   fs::create_directories(dir);
   std::ofstream(dir / "c.toml") << config;
-  const fs::path log = dir / "log.txt";
-  const int status = std::system((std::string(ENSKOG_BINARY) + " run " + (dir / "c.toml").string() + " --quiet --out " +
-                                  (dir / "out").string() + " > " + log.string() + " 2>&1")
-                                     .c_str());
-  return {WEXITSTATUS(status), read(log)};
+  Outcome o{};
+  o.status = enskog::testing::run_enskog(
+      "run " + (dir / "c.toml").string() + " --quiet --out " + (dir / "out").string(), dir / "log.txt", &o.output);
+  return o;
 }
 
 std::size_t rows(const fs::path& file) {

@@ -14,13 +14,9 @@ namespace fs = std::filesystem;
 
 int run(const fs::path& dir, const std::string& out_and_flags, std::string& log) {
   const std::string config = std::string(ENSKOG_SOURCE_DIR) + "/examples/quick_elastic.toml";
-  const fs::path log_file = dir / "log.txt";
-  const int status = std::system((std::string(ENSKOG_BINARY) + " run " + config +
-                                  " --quiet --set run.steps=200 --set run.equilibration_steps=0 --out " +
-                                  out_and_flags + " > " + log_file.string() + " 2>&1")
-                                     .c_str());
-  log = enskog::testing::read_text(log_file.string());
-  return WEXITSTATUS(status);
+  return enskog::testing::run_enskog(
+      "run " + config + " --quiet --set run.steps=200 --set run.equilibration_steps=0 --out " + out_and_flags,
+      dir / "log.txt", &log);
 }
 
 fs::path fresh(const std::string& name) {

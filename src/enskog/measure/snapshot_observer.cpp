@@ -19,16 +19,7 @@ namespace {
 void append_durably(const std::filesystem::path& path, std::string_view text) {
   const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
   if (fd < 0) throw Error("cannot write " + path.string());
-  std::size_t done = 0;
-  while (done < text.size()) {
-    const ssize_t w = ::write(fd, text.data() + done, text.size() - done);
-    if (w <= 0) {
-      ::close(fd);
-      throw Error("write failed: " + path.string());
-    }
-    done += static_cast<std::size_t>(w);
-  }
-  if (::fsync(fd) != 0 || ::close(fd) != 0) throw Error("cannot flush " + path.string());
+  write_all_and_close(fd, text, path);
 }
 
 // Removes OUT/snapshots/frame_K.vtp for every K >= keep.
