@@ -74,7 +74,7 @@ TEST_F(QuickReproduction, FinishesWithin15MinutesAndWritesEverything) {
   ASSERT_FALSE(report.empty()) << "no report: see " << (fs::path(ENSKOG_BUILD_DIR) / "validation" / "log.txt");
   // A fresh run (nothing finished before) of all points, none failed, within 15 minutes.
   EXPECT_NE(report.find("; 0 points finished before this invocation"), std::string::npos);
-  EXPECT_NE(report.find("| simulation points | 96 (0 failed) |"), std::string::npos);
+  EXPECT_NE(report.find("| simulation points | 114 (0 failed) |"), std::string::npos);
   const auto at_wall = report.find("| wall time | ");
   ASSERT_NE(at_wall, std::string::npos);
   EXPECT_LT(std::stod(report.substr(at_wall + 13)), 900.0);
@@ -128,8 +128,8 @@ TEST_F(QuickReproduction, Fig4RatioFollowsOnePlusEOverTwo) {
 TEST_F(QuickReproduction, Figs5And7RescalingLeavesThePlateauRandomAccelerationHoldsIt) {
   // "Holds": y at the end within 10 % of its plateau; "leaves": rescaled dense systems
   // lose more than half of y (the energy goes into a collective flow).
-  for (const auto& [fig, phis] :
-       std::vector<std::pair<std::string, std::vector<double>>>{{"fig05", {0.40, 0.45, 0.55, 0.60}}, {"fig07", {0.54, 0.60}}}) {
+  for (const auto& [fig, phis] : std::vector<std::pair<std::string, std::vector<double>>>{
+           {"fig05", {0.40, 0.45, 0.55, 0.60}}, {"fig07", {0.54, 0.60}}}) {
     auto data = read_series(dir_ / "data" / (fig + ".csv"));
     bool fell = false;
     for (const double phi : phis) {
@@ -141,6 +141,50 @@ TEST_F(QuickReproduction, Figs5And7RescalingLeavesThePlateauRandomAccelerationHo
       if (window(data[name], 102.0, 120.0) < 0.5 * window(data[name], 12.0, 48.0)) fell = true;
     }
     EXPECT_TRUE(fell) << fig;
+  }
+  // Fig 7b: random packings age even when elastic, so random acceleration holds its
+  // plateau when y changes as in elastic runs from the same starts (seeds 1-5): the mean
+  // changes of the runs that stay amorphous differ by at most 3 % plus two standard
+  // errors (the spread between the starts). A run that crystallised (more than half of
+  // it crystal-like at the end, from its bond_order.csv) must end on the solid branch or
+  // above it, not collapse.
+  const enskog::testing::ReferenceTable solid("eos_solid_speedy.csv");
+  auto fig7 = read_series(dir_ / "data" / "fig07.csv");
+  for (const double phi : {0.54, 0.60}) {
+    const auto amorphous_change = [&](const char* kind, double& err) {
+      std::vector<double> changes;
+      for (int seed = 1; seed <= 5; ++seed) {
+        char name[64];
+        if (seed == 1) {
+          std::snprintf(name, sizeof name, "%s_phi=%.2f", kind, phi);
+        } else {
+          std::snprintf(name, sizeof name, "%s_phi=%.2f_seed=%d", kind, phi, seed);
+        }
+        EXPECT_FALSE(fig7[name].empty()) << name;
+        const auto bond_order = read(dir_ / "runs" / "points" / "fig07" / name / "bond_order.csv");
+        const auto last_line = bond_order.substr(bond_order.rfind('\n', bond_order.size() - 2) + 1);
+        const double crystal = std::stod(last_line.substr(last_line.find(',', last_line.find(',') + 1) + 1));
+        const double end = window(fig7[name], 102.0, 120.0);
+        if (crystal > 0.5) {
+          EXPECT_GT(end, 0.9 * solid.lookup("phi", phi, "y")) << name << " crystallised";
+        } else {
+          changes.push_back(end / window(fig7[name], 12.0, 48.0) - 1.0);
+        }
+      }
+      EXPECT_GE(changes.size(), 3U) << kind << " phi = " << phi;
+      const auto n = static_cast<double>(changes.size());
+      double mean = 0.0;
+      for (const double c : changes) mean += c / n;
+      double spread2 = 0.0;
+      for (const double c : changes) spread2 += (c - mean) * (c - mean);
+      err = n > 1.0 ? std::sqrt(spread2 / (n - 1.0) / n) : 0.0;
+      return mean;
+    };
+    double err_driven = 0.0;
+    double err_elastic = 0.0;
+    const double driven = amorphous_change("random_acceleration", err_driven);
+    const double elastic = amorphous_change("elastic", err_elastic);
+    EXPECT_LT(std::abs(driven - elastic), 0.03 + 2.0 * std::hypot(err_driven, err_elastic)) << "phi = " << phi;
   }
   // Fig 6: the distribution narrows (its peak rises above the Maxwellian) by t = 35.
   auto hist = read_series(dir_ / "data" / "fig06.csv");

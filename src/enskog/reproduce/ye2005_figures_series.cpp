@@ -8,8 +8,10 @@
 #include <cmath>
 #include <filesystem>
 #include <numbers>
+#include <optional>
 
 #include "enskog/reproduce/ye2005_figures.hpp"
+#include "enskog/theory/solid_eos.hpp"
 
 namespace enskog::reproduce::detail {
 
@@ -40,6 +42,81 @@ void add_series(LongTable& table, Panel& p, const std::string& file, const CsvTa
   p.curves.push_back(line_curve(file, series, title, color));
 }
 
+// A run from one start of Fig 7: the change of y from the plateau window to the end
+// window, y at the end and the crystal-like fraction at the end.
+struct StartRun {
+  Change change;
+  double y_end = 0.0;
+  double crystal_end = 0.0;
+};
+// A run whose crystal-like fraction ends above half has crystallised: it left the
+// metastable random packing for the stable solid, a phase change and not the collapse of
+// the paper's rescaled runs.
+constexpr double crystallised_fraction = 0.5;
+
+std::optional<StartRun> start_run(const Context& c, const std::string& name) {
+  const auto dir = c.results.dir(name);
+  if (dir.empty()) return std::nullopt;
+  const CsvTable ts(dir / "timeseries.csv");
+  const double total = c.study.series_time;
+  const auto early = window_mean(ts, plateau_begin * total, plateau_end * total);
+  const auto late = window_mean(ts, end_begin * total, total);
+  if (!early.ok() || !late.ok() || !std::filesystem::exists(dir / "bond_order.csv")) return std::nullopt;
+  const auto& crystal = CsvTable(dir / "bond_order.csv").column("crystal_fraction");
+  if (crystal.empty()) return std::nullopt;
+  return StartRun{relative_change(early, late), late.mean, crystal.back()};
+}
+
+// The runs of one kind from every start, and the mean change of those that stayed
+// amorphous, with its standard error: the spread between the starts, or the runs' own
+// block errors where those are larger.
+struct Starts {
+  std::vector<StartRun> runs;
+  Change amorphous_mean;
+  int amorphous = 0;
+  bool complete = true;
+};
+Starts starts(const Context& c, const std::string& name, const std::vector<int>& seeds) {
+  Starts r;
+  double sum = 0.0;
+  double own2 = 0.0;
+  for (const int seed : seeds) {
+    const auto run = start_run(c, with_seed(name, seed));
+    if (!run) {
+      r.complete = false;
+      continue;
+    }
+    r.runs.push_back(*run);
+    if (run->crystal_end < crystallised_fraction) {
+      ++r.amorphous;
+      sum += run->change.change;
+      own2 += run->change.sigma * run->change.sigma;
+    }
+  }
+  if (r.amorphous == 0) return r;
+  const double n = r.amorphous;
+  const double mean = sum / n;
+  double spread2 = 0.0;
+  for (const auto& run : r.runs) {
+    if (run.crystal_end < crystallised_fraction) spread2 += std::pow(run.change.change - mean, 2);
+  }
+  const double spread_err = n > 1.0 ? std::sqrt(spread2 / (n - 1.0) / n) : 0.0;
+  r.amorphous_mean = Change{mean, std::max(spread_err, std::sqrt(own2) / n)};
+  return r;
+}
+
+// "-8.1 %, -46.0 % (crystallised: 97 % crystal-like, y 18.07), ..."
+std::string starts_list(const Starts& s) {
+  std::string text;
+  for (const auto& run : s.runs) {
+    text += (text.empty() ? "" : ", ") + pct(run.change.change);
+    if (run.crystal_end >= crystallised_fraction) {
+      text += fmt::format(" (crystallised: {:.0f} % crystal-like, y {:.2f})", 100.0 * run.crystal_end, run.y_end);
+    }
+  }
+  return text;
+}
+
 }  // namespace
 
 // Figs 5, 7: y(t) under rescaling (a) and random acceleration (b); the plateau early on
@@ -59,7 +136,7 @@ FigureReport figure_series(const Context& c, int number, const std::vector<doubl
   const char* drivers[2] = {"rescale", "random_acceleration"};
   for (int d = 0; d < 2; ++d) {
     Panel p = series_panel(fmt::format("({}) {}", d == 0 ? 'a' : 'b', d == 0 ? "rescaling" : "random acceleration"),
-                           "top right");
+                           number == 7 && d == 1 ? "center right" : "top right");
     int color = 1;
     for (const double phi : phis) {
       const std::string name = fmt::format("fig{:02}/{}_phi={}", number, drivers[d], p2(phi));
@@ -94,7 +171,66 @@ FigureReport figure_series(const Context& c, int number, const std::vector<doubl
         hold.add(change, sigma);
       }
     }
+    if (number == 7 && d == 1) {
+      // The elastic references from the same starts (seed 1 drawn; every start in the table).
+      for (const double phi : phis) {
+        for (const int seed : c.study.fig7_seeds) {
+          const auto dir = c.results.dir(with_seed("fig07/elastic_phi=" + p2(phi), seed));
+          if (dir.empty()) continue;
+          const std::string series = with_seed("elastic_phi=" + p2(phi), seed);
+          if (seed == 1) {
+            add_series(table, p, file, CsvTable(dir / "timeseries.csv"), series, "phi = " + p2(phi) + ", elastic",
+                       color++);
+          } else {
+            for (const auto& [tt, yy] : smoothed(CsvTable(dir / "timeseries.csv"))) table.add(series, {tt, yy});
+          }
+        }
+        for (const int seed : c.study.fig7_seeds) {
+          if (seed == 1) continue;
+          const auto dir = c.results.dir(with_seed("fig07/random_acceleration_phi=" + p2(phi), seed));
+          if (dir.empty()) continue;
+          const std::string series = with_seed("random_acceleration_phi=" + p2(phi), seed);
+          for (const auto& [tt, yy] : smoothed(CsvTable(dir / "timeseries.csv"))) table.add(series, {tt, yy});
+        }
+      }
+    }
     panels.push_back(std::move(p));
+  }
+  // Fig 7b: random acceleration against the elastic runs from the same starts. Runs that
+  // crystallised are set against the solid branch instead: they must end on or above it
+  // (a collapse, as under rescaling, ends near y = 0).
+  ToleranceCheck hold_against_elastic(0.03);
+  std::string against_elastic;
+  bool crystals_on_solid_branch = true;
+  double driven_at_060 = 0.0;
+  double elastic_at_060 = 0.0;
+  if (number == 7) {
+    for (const double phi : phis) {
+      const auto driven = starts(c, "fig07/random_acceleration_phi=" + p2(phi), c.study.fig7_seeds);
+      const auto elastic = starts(c, "fig07/elastic_phi=" + p2(phi), c.study.fig7_seeds);
+      if (!driven.complete || !elastic.complete || driven.amorphous == 0 || elastic.amorphous == 0) {
+        complete = false;
+        hold_against_elastic.missing();
+        continue;
+      }
+      const double solid = theory::speedy_fcc_z(phi) - 1.0;
+      for (const auto& run : driven.runs) {
+        if (run.crystal_end >= crystallised_fraction && run.y_end < 0.9 * solid) crystals_on_solid_branch = false;
+      }
+      if (phi > 0.59) {
+        driven_at_060 = driven.amorphous_mean.change;
+        elastic_at_060 = elastic.amorphous_mean.change;
+      }
+      const double difference = driven.amorphous_mean.change - elastic.amorphous_mean.change;
+      const double sigma = std::hypot(driven.amorphous_mean.sigma, elastic.amorphous_mean.sigma);
+      hold_against_elastic.add(difference, sigma);
+      against_elastic += fmt::format(
+          "phi = {:.2f}{}: random acceleration {}, amorphous mean {} ± {:.1f} %; elastic {}, amorphous mean {} ± "
+          "{:.1f} %; difference {} ± {:.1f} %; ",
+          phi, phi >= 0.545 ? fmt::format(" (solid branch y {:.2f})", solid) : std::string(), starts_list(driven),
+          pct(driven.amorphous_mean.change), 100.0 * driven.amorphous_mean.sigma, starts_list(elastic),
+          pct(elastic.amorphous_mean.change), 100.0 * elastic.amorphous_mean.sigma, pct(difference), 100.0 * sigma);
+    }
   }
   table.write(c.dir / file);
   FigureReport r = draw_figure(
@@ -113,17 +249,37 @@ FigureReport figure_series(const Context& c, int number, const std::vector<doubl
        complete && worst_drop > 0.05  ? Verdict::reproduced
        : complete && worst_drop > 0.0 ? Verdict::partly
                                       : Verdict::not_reproduced});
-  r.findings.push_back({"with random acceleration y holds its plateau",
-                        evidence[1] + fmt::format("largest |change| {:.1f} %; ", 100.0 * worst_change) + hold.summary(),
-                        complete ? hold.verdict() : Verdict::not_reproduced});
+  if (number == 5) {
+    r.findings.push_back(
+        {"with random acceleration y holds its plateau",
+         evidence[1] + fmt::format("largest |change| {:.1f} %; ", 100.0 * worst_change) + hold.summary(),
+         complete ? hold.verdict() : Verdict::not_reproduced});
+  } else {
+    // A random packing is not a steady state even for elastic spheres (it ages), so the
+    // driver holds equilibrium when y changes as in elastic runs from the same starts.
+    r.findings.push_back(
+        {"with random acceleration y holds its plateau: the system stays in equilibrium",
+         evidence[1] + fmt::format("largest |change| {:.1f} % ({}). ", 100.0 * worst_change, hold.summary()) +
+             fmt::format("Changes from {} starts each, random acceleration against elastic runs (e = 1); runs "
+                         "ending more than half crystal-like count as crystallised, the rest as amorphous: ",
+                         c.study.fig7_seeds.size()) +
+             against_elastic + "amorphous random acceleration against elastic: " + hold_against_elastic.summary() +
+             (crystals_on_solid_branch ? "; every crystallised run ends within 10 % of the solid branch or above it"
+                                       : "; a crystallised run ends below the solid branch"),
+         complete && crystals_on_solid_branch ? hold_against_elastic.verdict() : Verdict::not_reproduced});
+  }
   if (number == 7 && worst_change >= 0.03) {
     r.note = fmt::format(
-        "The random-acceleration run at phi = 0.60 from a random start drifts ({}) slowly and steadily, without "
-        "a collapse, while its crystal-like fraction (ten Wolde's q6 criterion, measure.bond_order_interval) "
-        "grows by {:.1f} percentage points: the random packing, above the melting point of hard spheres "
-        "(0.545), is crystallising toward its stable solid, whose y is lower (Fig 3). The rescaled runs instead "
-        "lose nearly all of y. The paper saw no drift within its (unstated) run time.",
-        pct(drift_at_060), 100.0 * crystallising_at_060);
+        "The random packing at phi = 0.60 ages: y drifts down slowly and steadily, without a collapse, under "
+        "random acceleration ({} in the first start, whose crystal-like fraction by ten Wolde's q6 criterion "
+        "grows by {:.1f} percentage points; {} on average over the starts that stay amorphous) and also in "
+        "elastic runs from the same starts, which dissipate nothing ({} on average). The packing lies above the "
+        "melting point of hard spheres (0.545): it relaxes toward states of lower y (Fig 3), and a start may "
+        "crystallise outright within the run, the stable phase, under either dynamics (nucleation is a matter "
+        "of chance at N = 500). So the plateau test of Fig 7b is made against the elastic runs, and a "
+        "crystallised run against the solid branch. The rescaled runs instead lose nearly all of y. The paper "
+        "saw no drift within its (unstated) run time.",
+        pct(drift_at_060), 100.0 * crystallising_at_060, pct(driven_at_060), pct(elastic_at_060));
   }
   if (worst_drop < 0.05) {
     r.note =

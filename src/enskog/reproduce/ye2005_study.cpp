@@ -36,6 +36,12 @@ Values soft_point(double phi, double e, const std::string& init, const std::stri
   return v;
 }
 
+void set_value(Values& v, const std::string& key, const std::string& value) {
+  for (auto& [k, val] : v) {
+    if (k == key) val = value;
+  }
+}
+
 Values hard_point(double phi, double e, const std::string& init, double equilibration, double time) {
   return {{"system.model", str("hard")},
           {"system.n_particles", "500"},
@@ -80,6 +86,10 @@ Study make_study(bool full) {
 
 std::string p2(double v) { return fmt::format("{:.2f}", v); }
 
+std::string with_seed(const std::string& name, int seed) {
+  return seed == 1 ? name : fmt::format("{}_seed={}", name, seed);
+}
+
 // Figs 10-11 drive: rescaling below phi = 0.45, random acceleration from 0.45 (the
 // paper's choice); elastic systems cannot tune a random-acceleration amplitude (no
 // dissipation) and are rescaled throughout.
@@ -118,12 +128,22 @@ std::vector<NamedPoint> study_points(const Study& s) {
       v.emplace_back("measure.bond_order_interval", num(s.series_time / 12.0));
       add("fig05/" + driver + "_phi=" + p2(phi), std::move(v));
     }
-    for (const double phi : {0.54, 0.60}) {
-      // The bond order tells crystallisation (the stable phase above phi = 0.545) from
-      // the clustering collapse of rescaled systems.
-      auto v = soft_point(phi, 0.9, "random", driver, eq_series, s.series_time - eq_series);
+  }
+  // Fig 7 from random starts. The bond order tells crystallisation (the stable phase above
+  // phi = 0.545) from the clustering collapse of rescaled systems. Random acceleration
+  // runs from every start of fig7_seeds, and so does an elastic reference (e = 1, where
+  // rescaling only removes the integration drift): the random packings age on their own.
+  for (const double phi : {0.54, 0.60}) {
+    const auto fig7_point = [&](double e, const std::string& driver, int seed) {
+      auto v = soft_point(phi, e, "random", driver, eq_series, s.series_time - eq_series);
+      set_value(v, "run.seed", num(seed));
       v.emplace_back("measure.bond_order_interval", num(s.series_time / 12.0));
-      add("fig07/" + driver + "_phi=" + p2(phi), std::move(v));
+      return v;
+    };
+    add("fig07/rescale_phi=" + p2(phi), fig7_point(0.9, "rescale", 1));
+    for (const int seed : s.fig7_seeds) {
+      add(with_seed("fig07/random_acceleration_phi=" + p2(phi), seed), fig7_point(0.9, "random_acceleration", seed));
+      add(with_seed("fig07/elastic_phi=" + p2(phi), seed), fig7_point(1.0, "rescale", seed));
     }
   }
   for (const double e : {0.9, 1.0}) {

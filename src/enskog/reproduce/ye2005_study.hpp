@@ -25,6 +25,9 @@ struct Study {
   double fig4_hard_time = 1500.0;
   std::vector<double> fig10_e{1.0, 0.95, 0.9, 0.8};
   std::vector<double> fig4_hard_e{0.8, 0.85, 0.9, 0.95, 1.0};
+  // Fig 7b: the random packings age even without dissipation, so random acceleration is
+  // run from several starts and set against elastic runs from the same starts.
+  std::vector<int> fig7_seeds{1, 2, 3, 4, 5};
 };
 
 // The quick study (default) or the paper's run lengths and point density (full).
@@ -32,6 +35,9 @@ Study make_study(bool full);
 
 // A number as it appears in the point names: two decimals ("0.45").
 std::string p2(double v);
+
+// A Fig. 7 point of one start: seed 1 is the plain name, other seeds add "_seed=S".
+std::string with_seed(const std::string& name, int seed);
 
 // Figs 10-11 drive: "rescale" or "random_acceleration" at (phi, e).
 std::string fig10_driver(double phi, double e);
