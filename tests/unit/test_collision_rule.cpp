@@ -1,5 +1,5 @@
 // The hard-sphere kinematics (hard/collision_rule.hpp) against their closed forms, and
-// the event calendar (hard/event_tree.hpp) against a brute-force minimum.
+// the event calendar (hard/event_calendar.hpp) against a brute-force minimum.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -11,7 +11,7 @@
 #include "enskog/core/rng.hpp"
 #include "enskog/core/units.hpp"
 #include "enskog/hard/collision_rule.hpp"
-#include "enskog/hard/event_tree.hpp"
+#include "enskog/hard/event_calendar.hpp"
 
 namespace enskog {
 namespace {
@@ -167,7 +167,7 @@ TEST(ContactTime, RecedingGrazingAndOverlappingPairs) {
   EXPECT_EQ(contact_time({0.0, 0.0, d}, {0.0, 0.0, -1.0}, d * d), 0.0);
 }
 
-// The tree's earliest event against a linear scan; ties go to the lowest index.
+// The calendar's earliest event against a linear scan; ties go to the lowest index.
 std::size_t brute_force_next(const std::vector<double>& times) {
   std::size_t best = 0;
   for (std::size_t i = 1; i < times.size(); ++i) {
@@ -176,10 +176,10 @@ std::size_t brute_force_next(const std::vector<double>& times) {
   return best;
 }
 
-TEST(EventTree, NextIsTheBruteForceMinimumOverRandomUpdates) {
+TEST(EventCalendar, NextIsTheBruteForceMinimumOverRandomUpdates) {
   auto rng = make_rng(15, RngStream::driver);
   for (const std::size_t n : {std::size_t{1}, std::size_t{2}, std::size_t{7}, std::size_t{64}, std::size_t{1000}}) {
-    EventTree tree(n);
+    EventCalendar tree(n);
     std::vector<double> times(n, std::numeric_limits<double>::infinity());
     EXPECT_EQ(tree.next_time(), never);
     for (int k = 0; k < 20000; ++k) {
@@ -197,9 +197,9 @@ TEST(EventTree, NextIsTheBruteForceMinimumOverRandomUpdates) {
   }
 }
 
-TEST(EventTree, SetAllRebuildsEveryTime) {
+TEST(EventCalendar, SetAllRebuildsEveryTime) {
   const std::size_t n = 37;
-  EventTree tree(n);
+  EventCalendar tree(n);
   auto rng = make_rng(16, RngStream::driver);
   for (std::size_t i = 0; i < n; ++i) tree.set(i, uniform01(rng));
   for (int round = 0; round < 50; ++round) {
@@ -218,6 +218,35 @@ TEST(EventTree, SetAllRebuildsEveryTime) {
   const double before = tree.time(5);
   tree.set_all(n, [&](std::size_t i) { return 1.0 + (tree.time(i) - 1.0) * 0.5; });
   EXPECT_EQ(tree.time(5), 1.0 + (before - 1.0) * 0.5);
+}
+
+// The engine's use: the earliest event is taken and its particle set again later, with
+// a few other particles' events changed; times span many turns of the ring, the event
+// rate changes a hundredfold (the width must follow), and some times are far ahead (the
+// overflow).
+TEST(EventCalendar, FollowsAnEngineLikeSequenceOverManyTurnsOfTheRing) {
+  auto rng = make_rng(17, RngStream::driver);
+  for (const std::size_t n : {std::size_t{3}, std::size_t{500}, std::size_t{5000}}) {
+    EventCalendar calendar(n);
+    std::vector<double> times(n);
+    double now = 0.0;
+    double scale = 1.0;
+    const auto draw = [&] {
+      const double u = uniform01(rng);
+      return u < 0.01 ? now + 1e4 * scale : now - scale * std::log(1.0 - uniform01(rng));
+    };
+    for (std::size_t i = 0; i < n; ++i) calendar.set(i, times[i] = draw());
+    for (int k = 0; k < 200000; ++k) {
+      if (k == 100000) scale = 0.01;
+      const std::size_t expected = brute_force_next(times);
+      ASSERT_EQ(calendar.next(), expected) << "n = " << n << ", event " << k;
+      ASSERT_EQ(calendar.next_time(), times[expected]);
+      now = times[expected];
+      calendar.set(expected, times[expected] = draw());
+      const auto other = static_cast<std::size_t>(rng(static_cast<std::uint32_t>(n)));
+      calendar.set(other, times[other] = draw());
+    }
+  }
 }
 
 }  // namespace

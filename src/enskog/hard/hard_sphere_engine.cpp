@@ -91,7 +91,7 @@ HardSphereEngine::HardSphereEngine(System& system, const HardEngineSettings& set
     kinetic_ += 0.5 * system.mass * (p.vx[i] * p.vx[i] + p.vy[i] * p.vy[i] + p.vz[i] * p.vz[i]);
   }
   events_.assign(n, Event{shell_exit, 0});
-  tree_.reset(n);
+  calendar_.reset(n);
   neighbor_count_.assign(n, 0);
   // List room: the expected neighbour count (the list sphere at the mean density, plus
   // half again for fluctuations) and a pack of padding; lists grow in steps when one fills.
@@ -120,6 +120,7 @@ HardSphereEngine::HardSphereEngine(System& system, const HardEngineSettings& set
   last_event_time_ = now_;
   collapse_check_time_ = now_;
   for (std::uint32_t i = 0; i < n; ++i) predict(i);
+  calendar_.set_all(n, [&](std::size_t i) { return calendar_.time(i); });  // buckets sized from the events
 }
 
 namespace {
@@ -209,7 +210,7 @@ void HardSphereEngine::predict_pack(std::uint32_t i) {
   const std::int32_t partner =
       where[lane] < 0.0 ? shell_exit : static_cast<std::int32_t>(list[static_cast<int>(where[lane])]);
   events_[i] = Event{partner, partner >= 0 ? bodies_[static_cast<std::size_t>(partner)].count : 0U};
-  tree_.set(i, now_ + times[lane]);
+  calendar_.set(i, now_ + times[lane]);
 }
 
 void HardSphereEngine::collide_pair(std::uint32_t i, std::uint32_t j) {
@@ -258,14 +259,14 @@ void HardSphereEngine::check_collapse() {
 bool HardSphereEngine::advance_to(double t, std::uint64_t collision_limit) {
   if (!(t >= now_)) throw Error(fmt::format("hard-sphere engine: cannot advance to t = {} before now ({})", t, now_));
   bool reached = true;
-  while (tree_.next_time() < t) {
+  while (calendar_.next_time() < t) {
     if (collisions_ >= collision_limit) {
       t = now_;
       reached = false;
       break;
     }
-    now_ = tree_.next_time();
-    const auto i = static_cast<std::uint32_t>(tree_.next());
+    now_ = calendar_.next_time();
+    const auto i = static_cast<std::uint32_t>(calendar_.next());
     const Event ev = events_[i];
     if (ev.partner == shell_exit) {
       rebuild_list(i);
@@ -347,7 +348,7 @@ void HardSphereEngine::scale_velocities(double s) {
   }
   kinetic_ *= s * s;
   const double inv = 1.0 / s;
-  tree_.set_all(n_, [&](std::size_t i) { return now_ + (tree_.time(i) - now_) * inv; });
+  calendar_.set_all(n_, [&](std::size_t i) { return now_ + (calendar_.time(i) - now_) * inv; });
 }
 
 double HardSphereEngine::mean_neighbors() const {
@@ -378,7 +379,7 @@ void HardSphereEngine::save_state(CheckpointWriter& out) const {
   out.put(bodies_);
   out.put(events_);
   std::vector<double> event_times(n_);
-  for (std::size_t i = 0; i < n_; ++i) event_times[i] = tree_.time(i);
+  for (std::size_t i = 0; i < n_; ++i) event_times[i] = calendar_.time(i);
   out.put(event_times);
   out.put(capacity_);
   out.put(neighbors_);
@@ -418,7 +419,7 @@ void HardSphereEngine::restore_state(CheckpointReader& in) {
       in.fail("an event partner is out of range");
     }
   }
-  tree_.set_all(n_, [&](std::size_t i) { return event_times[i]; });
+  calendar_.set_all(n_, [&](std::size_t i) { return event_times[i]; });
   in.get(capacity_);
   in.get_sized(neighbors_, n_ * capacity_, "the neighbour lists");
   in.get_sized(reverse_, n_ * capacity_, "the neighbour lists");

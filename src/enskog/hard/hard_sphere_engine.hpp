@@ -1,5 +1,5 @@
 // The event-driven hard-sphere engine: free flights between binary collisions, one
-// pending event per particle in a tournament tree, collision counters to recognise
+// pending event per particle in an event calendar (a bounded priority queue), collision counters to recognise
 // stale events, and per-particle neighbour shells (Smallenburg-style neighbour lists)
 // so that a prediction scans only the few spheres a particle can reach.
 //
@@ -24,7 +24,7 @@
 
 #include "enskog/core/huge_page_allocator.hpp"
 #include "enskog/core/system.hpp"
-#include "enskog/hard/event_tree.hpp"
+#include "enskog/hard/event_calendar.hpp"
 #include "enskog/io/checkpoint.hpp"
 
 namespace enskog {
@@ -141,7 +141,7 @@ class HardSphereEngine {
   using BigVector = std::vector<T, HugePageAllocator<T>>;
   BigVector<Body> bodies_;
   std::vector<Event> events_;
-  EventTree tree_;
+  EventCalendar calendar_;
   // Neighbour lists: fixed capacity per particle, grown when one fills; reverse_ holds
   // where each entry's mirror sits in the other particle's list.
   BigVector<std::uint32_t> neighbors_;

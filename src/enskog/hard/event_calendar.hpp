@@ -1,0 +1,195 @@
+// The event calendar of the event-driven engine: one pending event per particle
+// (single-event scheme) in a bounded priority queue after Paul (J. Comput. Phys. 221,
+// 615, 2007). Time is cut into buckets; only the events of the current bucket sit in a
+// small binary heap, later ones are appended unsorted to the bucket of their time (a
+// ring of buckets), and those beyond the ring wait in an overflow list that is looked at
+// once per turn of the ring. Setting an event is then an append, or a push onto a heap of
+// a few dozen entries that stays in cache, where a tree over all N particles walks
+// log N scattered nodes (a 4-ary tournament tree took 20 % of the engine's time at
+// N = 32000, measured with perf).
+//
+// Entries are never removed: setting particle i's event again bumps its stamp, and an
+// entry whose stamp is no longer its particle's is dropped when it comes up. The order
+// is by time, then by particle index, so simultaneous events are taken in a fixed order.
+// An entry's bucket is floor((t - origin) / width), computed the same way everywhere, so
+// that round-off can never put a later time into an earlier bucket. The width follows
+// the event rate: after each turn of the ring it is re-chosen if a bucket held on average
+// more than four times, or less than a quarter of, the entries aimed at (16 to 256,
+// growing with N).
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <limits>
+#include <vector>
+
+namespace enskog {
+
+class EventCalendar {
+ public:
+  explicit EventCalendar(std::size_t n = 0) { reset(n); }
+
+  // n particles, every event `never`.
+  void reset(std::size_t n) {
+    times_.assign(n, never_time());
+    stamps_.assign(n, 0);
+    // Larger systems take larger buckets: fewer of them, so that the tails being appended
+    // to stay in cache (measured at N = 500 and 32000 with bench/bench_edmd.cpp).
+    per_bucket_ = std::clamp(static_cast<double>(n) / 128.0, 16.0, 256.0);
+    std::size_t ring = 64;
+    while (static_cast<double>(ring) < 8.0 * static_cast<double>(n) / per_bucket_) ring *= 2;
+    buckets_.assign(ring, {});
+    rebuild(1.0);
+  }
+
+  void set(std::size_t i, double time) {
+    times_[i] = time;
+    file(Entry{time, static_cast<std::uint32_t>(i), ++stamps_[i]});
+  }
+
+  // Sets every time at once (after a global change of the events). time_of(i) may read
+  // time(i), the old time.
+  template <class TimeOf>
+  void set_all(std::size_t n, TimeOf time_of) {
+    for (std::size_t i = 0; i < n; ++i) times_[i] = time_of(i);
+    rebuild(0.0);
+  }
+
+  // The particle of the earliest event and its time (never when there is none).
+  [[nodiscard]] std::size_t next() {
+    settle();
+    return heap_.empty() ? 0 : heap_.front().particle;
+  }
+  [[nodiscard]] double next_time() {
+    settle();
+    return heap_.empty() ? never_time() : heap_.front().time;
+  }
+  [[nodiscard]] double time(std::size_t i) const { return times_[i]; }
+
+ private:
+  struct Entry {
+    double time;
+    std::uint32_t particle;
+    std::uint32_t stamp;
+  };
+  static constexpr std::size_t overloaded = 4096;  // heap entries
+  static constexpr double never_time() { return std::numeric_limits<double>::infinity(); }
+  // The heap's order: the earliest on top; ties by particle index.
+  static bool later(const Entry& a, const Entry& b) {
+    return a.time > b.time || (a.time == b.time && a.particle > b.particle);
+  }
+  [[nodiscard]] bool current(const Entry& e) const { return stamps_[e.particle] == e.stamp; }
+  [[nodiscard]] std::size_t ring() const { return buckets_.size(); }
+
+  // Where an entry goes: the heap (its bucket is the current one or earlier), a bucket of
+  // the ring, or the overflow; `never` goes nowhere.
+  void file(const Entry& e) {
+    if (!(e.time < never_time())) return;
+    const double bucket = std::floor((e.time - origin_) / width_);
+    if (bucket <= static_cast<double>(bucket_)) {
+      heap_.push_back(e);
+      std::push_heap(heap_.begin(), heap_.end(), later);
+      ++load_;
+    } else if (bucket < static_cast<double>(bucket_ + ring())) {
+      buckets_[static_cast<std::size_t>(bucket) & (ring() - 1)].push_back(e);
+      ++pending_;
+    } else {
+      overflow_.push_back(e);
+    }
+  }
+
+  // Drops stale entries from the top, and moves on to the next bucket while the heap is empty.
+  void settle() {
+    for (;;) {
+      while (!heap_.empty() && !current(heap_.front())) {
+        std::pop_heap(heap_.begin(), heap_.end(), later);
+        heap_.pop_back();
+      }
+      if (heap_.size() > overloaded) {
+        rebuild(0.125 * width_);  // far too wide buckets (the width chosen before any event)
+        continue;
+      }
+      if (!heap_.empty()) return;
+      if (pending_ == 0) {
+        if (overflow_.empty()) return;
+        rebuild(width_);  // nothing within the ring: start it at the earliest event
+        continue;
+      }
+      advance();
+    }
+  }
+
+  void advance() {
+    ++bucket_;
+    if (bucket_ % ring() == 0) {
+      // A turn of the ring: re-choose the width if the buckets were far from per_bucket_,
+      // else let the overflow's entries that now fall within the ring into it.
+      const double mean = static_cast<double>(load_) / static_cast<double>(ring());
+      if (mean > 4.0 * per_bucket_ || mean < 0.25 * per_bucket_) {
+        rebuild(width_ * per_bucket_ / std::max(mean, 0.125 * per_bucket_));
+        return;
+      }
+      load_ = 0;
+      std::vector<Entry> waiting;
+      waiting.swap(overflow_);
+      for (const Entry& e : waiting) {
+        if (current(e)) file(e);
+      }
+    }
+    auto& b = buckets_[bucket_ & (ring() - 1)];
+    pending_ -= b.size();
+    load_ += b.size();
+    for (const Entry& e : b) {
+      if (current(e)) heap_.push_back(e);
+    }
+    std::make_heap(heap_.begin(), heap_.end(), later);
+    b.clear();
+  }
+
+  // Files every particle's event afresh from times_, with buckets of the given width (0:
+  // estimated from the spread of the times), bucket 0 starting at the earliest event.
+  void rebuild(double width) {
+    double earliest = never_time();
+    double sum = 0.0;
+    std::size_t finite = 0;
+    for (const double t : times_) {
+      if (t < never_time()) {
+        earliest = std::min(earliest, t);
+        sum += t;
+        ++finite;
+      }
+    }
+    if (finite == 0) earliest = 0.0;
+    if (!(width > 0.0 && std::isfinite(width))) {
+      const double spread = finite > 0 ? sum / static_cast<double>(finite) - earliest : 0.0;
+      width = spread > 0.0 ? 2.0 * spread * per_bucket_ / static_cast<double>(finite) : 1.0;
+    }
+    width_ = width;
+    origin_ = earliest;
+    bucket_ = 0;
+    heap_.clear();
+    overflow_.clear();
+    for (auto& b : buckets_) b.clear();
+    pending_ = 0;
+    load_ = 0;
+    for (std::size_t i = 0; i < times_.size(); ++i) {
+      file(Entry{times_[i], static_cast<std::uint32_t>(i), stamps_[i]});
+    }
+  }
+
+  double per_bucket_ = 16.0;  // the mean entries per bucket aimed at
+  std::vector<double> times_;
+  std::vector<std::uint32_t> stamps_;
+  std::vector<Entry> heap_;
+  std::vector<std::vector<Entry>> buckets_;  // a power of two of them
+  std::vector<Entry> overflow_;
+  double width_ = 1.0;
+  double origin_ = 0.0;      // start of bucket 0
+  std::size_t bucket_ = 0;   // the current bucket, counted from the last rebuild
+  std::size_t pending_ = 0;  // entries waiting in the ring's buckets
+  std::size_t load_ = 0;     // entries that came into the heap in this turn of the ring
+};
+
+}  // namespace enskog
