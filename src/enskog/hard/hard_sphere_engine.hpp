@@ -1,7 +1,7 @@
 // The event-driven hard-sphere engine: free flights between binary collisions, one
-// pending event per particle in an event calendar (a bounded priority queue), collision counters to recognise
-// stale events, and per-particle neighbour shells (Smallenburg-style neighbour lists)
-// so that a prediction scans only the few spheres a particle can reach.
+// pending event per particle in an event calendar (a bounded priority queue), collision
+// counters to recognise stale events, and per-particle neighbour shells (Smallenburg-style
+// neighbour lists) so that a prediction scans only the few spheres a particle can reach.
 //
 // Each particle i keeps the neighbours whose shell centres lie within d + skin of its
 // own centre c_i (its position at its last list build); it must rebuild its list when
