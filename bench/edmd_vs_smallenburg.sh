@@ -1,0 +1,88 @@
+#!/usr/bin/env bash
+# The hard-sphere engine side by side with Smallenburg's single-event neighbour-list
+# EDMD (the fastest public EDMD code we know; github.com/FSmallenburg/EDMD, folder
+# Single/), on the same machine in the same run, at the four points of issue 3:
+# N = 500 and 32000, phi = 0.3 and 0.45, elastic spheres from an FCC start.
+#
+# That code is not part of enskog: clone it yourself and point SMALLENBURG_EDMD at the
+# clone. For each point this script compiles a copy of Single/mdSingle.c with the
+# repository's Makefile flags, changing only its settings at the top (FCC start, N,
+# packing fraction, end time, no thermostat) and printing its collision counter at the
+# end. Its rate is (collisions(T2) - collisions(T1)) / (wall(T2) - wall(T1)) over two
+# runs, so start-up and the melting of the crystal (to T1, about 20 collisions per
+# particle) are left out, as enskog_edmd_bench leaves them out. The two codes alternate,
+# REPEATS times per point (default 3), because this machine's speed wanders by 10-30 %;
+# the best of each and their ratio are reported, and the median ratio of the pairs.
+#
+# usage: SMALLENBURG_EDMD=/path/to/EDMD [REPEATS=3] [COLLISIONS=4e6] bench/edmd_vs_smallenburg.sh
+set -euo pipefail
+here=$(cd "$(dirname "$0")" && pwd)
+root=$(cd "$here/.." && pwd)
+bench=${ENSKOG_EDMD_BENCH:-$root/build/release/bench/enskog_edmd_bench}
+[[ -x $bench ]] || { echo "build first: cmake --preset release && cmake --build --preset release" >&2; exit 1; }
+src=${SMALLENBURG_EDMD:?set SMALLENBURG_EDMD to a clone of github.com/FSmallenburg/EDMD}
+[[ -f $src/Single/mdSingle.c ]] || { echo "no Single/mdSingle.c under $src" >&2; exit 1; }
+twister=$src/Single/mt19937ar.c
+[[ -f $twister ]] || twister=$src/Grow/mt19937ar.c
+[[ -f $twister ]] || { echo "no mt19937ar.c under $src/Single or $src/Grow" >&2; exit 1; }
+repeats=${REPEATS:-3}
+collisions=${COLLISIONS:-4e6}
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+
+# N phi skin(enskog) T1 collisions-per-particle-per-time-unit (theirs: d = 1, m = 1, kT = 1)
+points=("500 0.3 2.0 4 5.05" "500 0.45 1.4 1.5 14.2" "32000 0.3 2.0 4 5.05" "32000 0.45 1.4 1.5 14.2")
+
+# Compiles their code for one point and end time; prints the binary's path.
+build_theirs() {
+  local n=$1 phi=$2 end=$3 dir
+  dir=$work/sm_${n}_${phi}_${end}
+  mkdir -p "$dir"
+  cp "$src/Single/mdSingle.c" "$src/Single/mdSingle.h" "$dir/"
+  cp "$twister" "$dir/mt19937ar.c"
+  sed -i -e "s/^double maxtime = [0-9.e+-]*;/double maxtime = $end;/" \
+    -e "s/^int makesnapshots = [01];/int makesnapshots = 0;/" \
+    -e "s/^int initialconfig = [01];/int initialconfig = 1;/" \
+    -e "s/^double packfrac = [0-9.]*;/double packfrac = $phi;/" \
+    -e "s/^int N = [0-9]*;/int N = $n;/" \
+    -e "s/^const int usethermostat = [01];/const int usethermostat = 0;/" \
+    -e 's/^    free(eventlists);/    free(eventlists);\n    printf("FINALCOLLISIONS %u\\n", colcounter);/' \
+    "$dir/mdSingle.c"
+  for setting in "maxtime = $end;" "initialconfig = 1;" "packfrac = $phi;" "N = $n;" "usethermostat = 0;" FINALCOLLISIONS; do
+    grep -q "$setting" "$dir/mdSingle.c" || { echo "could not set '$setting' in their mdSingle.c" >&2; exit 1; }
+  done
+  (cd "$dir" && gcc -Wall -Ofast -funroll-loops -march=native mdSingle.c -o md -lm)
+  echo "$dir/md"
+}
+
+# Runs one of their binaries in its own directory; prints "collisions wall_seconds".
+run_theirs() {
+  local binary=$1 t0 t1 count
+  t0=$(date +%s.%N)
+  count=$(cd "$(dirname "$binary")" && ./md | awk '/^FINALCOLLISIONS/ { print $2 }')
+  t1=$(date +%s.%N)
+  awk -v c="$count" -v a="$t0" -v b="$t1" 'BEGIN { printf "%s %.6f\n", c, b - a }'
+}
+
+printf "%6s %5s %14s %14s %7s %13s\n" N phi enskog/s smallenburg/s ratio median_ratio
+for point in "${points[@]}"; do
+  read -r n phi skin t1 per_time <<<"$point"
+  t2=$(awk -v t1="$t1" -v c="$collisions" -v n="$n" -v r="$per_time" 'BEGIN { printf "%.6g", t1 + c / (n * r) }')
+  short=$(build_theirs "$n" "$phi" "$t1")
+  long=$(build_theirs "$n" "$phi" "$t2")
+  ours_all=() theirs_all=()
+  for ((r = 0; r < repeats; r++)); do
+    ours_all+=("$("$bench" "$n" "$phi" "$collisions" "$skin" | awk '{ print $6 }')")
+    read -r c1 w1 <<<"$(run_theirs "$short")"
+    read -r c2 w2 <<<"$(run_theirs "$long")"
+    theirs_all+=("$(awk -v c1="$c1" -v c2="$c2" -v w1="$w1" -v w2="$w2" 'BEGIN { printf "%.6g", (c2 - c1) / (w2 - w1) }')")
+  done
+  awk -v n="$n" -v phi="$phi" -v ours="${ours_all[*]}" -v theirs="${theirs_all[*]}" 'BEGIN {
+    k = split(ours, a, " "); split(theirs, b, " ")
+    best_a = 0; best_b = 0
+    for (i = 1; i <= k; i++) { if (a[i] > best_a) best_a = a[i]; if (b[i] > best_b) best_b = b[i]; q[i] = a[i] / b[i] }
+    for (i = 1; i <= k; i++) for (j = i + 1; j <= k; j++) if (q[j] < q[i]) { t = q[i]; q[i] = q[j]; q[j] = t }
+    median = k % 2 ? q[(k + 1) / 2] : 0.5 * (q[k / 2] + q[k / 2 + 1])
+    printf "%6d %5.2f %14.4g %14.4g %7.2f %13.2f\n", n, phi, best_a, best_b, best_a / best_b, median
+  }'
+done
