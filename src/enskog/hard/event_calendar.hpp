@@ -1,21 +1,21 @@
 // The event calendar of the event-driven engine: one pending event per particle
 // (single-event scheme) in a bounded priority queue after Paul (J. Comput. Phys. 221,
-// 615, 2007). Time is cut into buckets; only the events of the current bucket sit in a
-// small binary heap, later ones are appended unsorted to the bucket of their time (a
-// ring of buckets), and those beyond the ring wait in an overflow list that is looked at
-// once per turn of the ring. Setting an event is then an append, or a push onto a heap of
-// a few dozen entries that stays in cache, where a tree over all N particles walks
-// log N scattered nodes (a 4-ary tournament tree took 20 % of the engine's time at
-// N = 32000, measured with perf).
+// 615, 2007). Time is cut into buckets. Future events are appended unsorted to the bucket
+// of their time (a ring of buckets; those beyond the ring wait in an overflow list that
+// is looked at once per turn of the ring). When the current bucket is used up the next
+// one is sorted, and events that arrive for the current bucket after that go into a small
+// binary heap beside it. Setting an event is then mostly an append, where a tree over all
+// N particles walks log N scattered nodes (a 4-ary tournament tree took 20 % of the
+// engine's time at N = 32000, measured with perf).
 //
 // Entries are never removed: setting particle i's event again bumps its stamp, and an
 // entry whose stamp is no longer its particle's is dropped when it comes up. The order
 // is by time, then by particle index, so simultaneous events are taken in a fixed order.
-// An entry's bucket is floor((t - origin) / width), computed the same way everywhere, so
-// that round-off can never put a later time into an earlier bucket. The width follows
-// the event rate: after each turn of the ring it is re-chosen if a bucket held on average
-// more than four times, or less than a quarter of, the entries aimed at (16 to 256,
-// growing with N).
+// An entry's bucket is floor((t - origin) * (1 / width)), computed the same way
+// everywhere, so that round-off can never put a later time into an earlier bucket. The
+// width follows the event rate: after each turn of the ring it is re-chosen if a bucket
+// held on average more than four times, or less than a quarter of, the entries aimed at
+// (16 to 256, growing with N).
 #pragma once
 
 #include <algorithm>
@@ -60,11 +60,11 @@ class EventCalendar {
   // The particle of the earliest event and its time (never when there is none).
   [[nodiscard]] std::size_t next() {
     settle();
-    return heap_.empty() ? 0 : heap_.front().particle;
+    return top_.particle;
   }
   [[nodiscard]] double next_time() {
     settle();
-    return heap_.empty() ? never_time() : heap_.front().time;
+    return top_.time;
   }
   [[nodiscard]] double time(std::size_t i) const { return times_[i]; }
 
@@ -76,21 +76,30 @@ class EventCalendar {
   };
   static constexpr std::size_t overloaded = 4096;  // heap entries
   static constexpr double never_time() { return std::numeric_limits<double>::infinity(); }
-  // The heap's order: the earliest on top; ties by particle index.
-  static bool later(const Entry& a, const Entry& b) {
-    return a.time > b.time || (a.time == b.time && a.particle > b.particle);
+  // The order of events: by time, ties by particle index.
+  static bool earlier(const Entry& a, const Entry& b) {
+    return a.time < b.time || (a.time == b.time && a.particle < b.particle);
   }
+  // The same as types, so that sort and the heap inline them; the heap's puts the
+  // earliest on top.
+  struct Earlier {
+    bool operator()(const Entry& a, const Entry& b) const { return earlier(a, b); }
+  };
+  struct Later {
+    bool operator()(const Entry& a, const Entry& b) const { return earlier(b, a); }
+  };
   [[nodiscard]] bool current(const Entry& e) const { return stamps_[e.particle] == e.stamp; }
   [[nodiscard]] std::size_t ring() const { return buckets_.size(); }
 
-  // Where an entry goes: the heap (its bucket is the current one or earlier), a bucket of
-  // the ring, or the overflow; `never` goes nowhere.
+  // Where an entry goes: the heap (its bucket is the current one or earlier: the entries
+  // that arrive after their bucket was sorted), a bucket of the ring, or the overflow;
+  // `never` goes nowhere.
   void file(const Entry& e) {
     if (!(e.time < never_time())) return;
-    const double bucket = std::floor((e.time - origin_) / width_);
+    const double bucket = std::floor((e.time - origin_) * per_width_);
     if (bucket <= static_cast<double>(bucket_)) {
       heap_.push_back(e);
-      std::push_heap(heap_.begin(), heap_.end(), later);
+      std::push_heap(heap_.begin(), heap_.end(), Later{});
       ++load_;
     } else if (bucket < static_cast<double>(bucket_ + ring())) {
       buckets_[static_cast<std::size_t>(bucket) & (ring() - 1)].push_back(e);
@@ -100,20 +109,32 @@ class EventCalendar {
     }
   }
 
-  // Drops stale entries from the top, and moves on to the next bucket while the heap is empty.
+  // Finds the earliest current entry, top_: the first of the sorted run of the current
+  // bucket or the top of the heap, dropping stale ones; moves on to the next bucket while
+  // both are used up.
   void settle() {
     for (;;) {
+      while (run_at_ < run_.size() && !current(run_[run_at_])) ++run_at_;
       while (!heap_.empty() && !current(heap_.front())) {
-        std::pop_heap(heap_.begin(), heap_.end(), later);
+        std::pop_heap(heap_.begin(), heap_.end(), Later{});
         heap_.pop_back();
       }
       if (heap_.size() > overloaded) {
         rebuild(0.125 * width_);  // far too wide buckets (the width chosen before any event)
         continue;
       }
-      if (!heap_.empty()) return;
+      const bool in_run = run_at_ < run_.size();
+      if (in_run || !heap_.empty()) {
+        top_ = !in_run                                                  ? heap_.front()
+               : heap_.empty() || earlier(run_[run_at_], heap_.front()) ? run_[run_at_]
+                                                                        : heap_.front();
+        return;
+      }
       if (pending_ == 0) {
-        if (overflow_.empty()) return;
+        if (overflow_.empty()) {
+          top_ = Entry{never_time(), 0, 0};
+          return;
+        }
         rebuild(width_);  // nothing within the ring: start it at the earliest event
         continue;
       }
@@ -138,13 +159,16 @@ class EventCalendar {
         if (current(e)) file(e);
       }
     }
+    // The next bucket, sorted once (cheaper than a heap push and pop per entry).
     auto& b = buckets_[bucket_ & (ring() - 1)];
     pending_ -= b.size();
     load_ += b.size();
+    run_.clear();
+    run_at_ = 0;
     for (const Entry& e : b) {
-      if (current(e)) heap_.push_back(e);
+      if (current(e)) run_.push_back(e);
     }
-    std::make_heap(heap_.begin(), heap_.end(), later);
+    std::sort(run_.begin(), run_.end(), Earlier{});
     b.clear();
   }
 
@@ -167,9 +191,12 @@ class EventCalendar {
       width = spread > 0.0 ? 2.0 * spread * per_bucket_ / static_cast<double>(finite) : 1.0;
     }
     width_ = width;
+    per_width_ = 1.0 / width;
     origin_ = earliest;
     bucket_ = 0;
     heap_.clear();
+    run_.clear();
+    run_at_ = 0;
     overflow_.clear();
     for (auto& b : buckets_) b.clear();
     pending_ = 0;
@@ -182,10 +209,14 @@ class EventCalendar {
   double per_bucket_ = 16.0;  // the mean entries per bucket aimed at
   std::vector<double> times_;
   std::vector<std::uint32_t> stamps_;
-  std::vector<Entry> heap_;
+  std::vector<Entry> run_;  // the current bucket's entries, sorted; run_at_ is the next
+  std::size_t run_at_ = 0;
+  std::vector<Entry> heap_;  // entries filed into the current bucket after it was sorted
+  Entry top_{never_time(), 0, 0};
   std::vector<std::vector<Entry>> buckets_;  // a power of two of them
   std::vector<Entry> overflow_;
   double width_ = 1.0;
+  double per_width_ = 1.0;   // 1 / width_: buckets are numbered by this product alone
   double origin_ = 0.0;      // start of bucket 0
   std::size_t bucket_ = 0;   // the current bucket, counted from the last rebuild
   std::size_t pending_ = 0;  // entries waiting in the ring's buckets
