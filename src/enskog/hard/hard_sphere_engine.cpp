@@ -113,8 +113,10 @@ HardSphereEngine::HardSphereEngine(System& system, const HardEngineSettings& set
   // Room for twice the mean occupancy, a whole number of packs (grown if a cell fills).
   cell_capacity_ = std::max<std::uint32_t>(8, static_cast<std::uint32_t>(2 * n / cells + 7) & ~3U);
   cell_count_.assign(cells, 0);
-  for (auto* v : {&cell_x_, &cell_y_, &cell_z_}) v->assign(cells * cell_capacity_, 0.0);
-  cell_index_.assign(cells * cell_capacity_, 0);
+  cell_packs_.assign(cells * cell_capacity_ / 4, CentrePack{});
+  // Single-precision centres are within L 2^-24 of the true ones; a shift by a box
+  // length adds as much: 8 L 2^-23 more radius covers every error of a distance.
+  scan_radius2_ = std::pow(std::sqrt(list_radius2_) + 8.0 * length_ * std::ldexp(1.0, -23), 2);
   slot_.assign(n, 0);
   build_all_lists();
   last_event_time_ = now_;
@@ -389,10 +391,7 @@ void HardSphereEngine::save_state(CheckpointWriter& out) const {
   out.put(cy_);
   out.put(cz_);
   out.put(cell_capacity_);
-  out.put(cell_x_);
-  out.put(cell_y_);
-  out.put(cell_z_);
-  out.put(cell_index_);
+  out.put(cell_packs_);
   out.put(cell_count_);
   out.put(slot_);
   out.put(kinetic_);
@@ -435,10 +434,8 @@ void HardSphereEngine::restore_state(CheckpointReader& in) {
   in.get_sized(cz_, n_, "the shell centres");
   const std::size_t cells = cell_count_.size();
   in.get(cell_capacity_);
-  in.get_sized(cell_x_, cells * cell_capacity_, "the cell grid");
-  in.get_sized(cell_y_, cells * cell_capacity_, "the cell grid");
-  in.get_sized(cell_z_, cells * cell_capacity_, "the cell grid");
-  in.get_sized(cell_index_, cells * cell_capacity_, "the cell grid");
+  if (cell_capacity_ % 4 != 0) in.fail("the cell room is not a whole number of packs");
+  in.get_sized(cell_packs_, cells * cell_capacity_ / 4, "the cell grid");
   in.get_sized(cell_count_, cells, "the cell grid");
   in.get_sized(slot_, n_, "the cell slots");
   for (const auto c : cell_count_) {

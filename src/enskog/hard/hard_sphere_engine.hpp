@@ -149,16 +149,26 @@ class HardSphereEngine {
   std::vector<std::uint32_t> neighbor_count_;
   std::uint32_t capacity_ = 16;  // set from the density in the constructor
   // Shell centres, and a cell grid over them: cells of at least (d + skin) / reach, a
-  // stencil of (2 reach + 1)^3 cells, each cell a contiguous block of its centres
-  // (coordinates and particle index, one array each, so a scan loads packs; one block
-  // per cell holding all four was measured slower).
+  // stencil of (2 reach + 1)^3 cells, each cell a contiguous block of its centres, four
+  // to a cache line in single precision (a scan then loads one line per four centres
+  // where four arrays of doubles cost four; the rebuilds waited mostly on those loads
+  // at N = 32000). Single precision chooses list members with a margin (scan_radius2_):
+  // a list may hold a pair a hair beyond d + skin, which cannot collide before one of
+  // the two rebuilds, so the events are the same.
   std::vector<double> cx_, cy_, cz_;
   int cells_per_side_ = 1;
   int reach_ = 1;
   double cell_size_ = 0.0;
-  std::uint32_t cell_capacity_ = 8;
-  BigVector<double> cell_x_, cell_y_, cell_z_;
-  BigVector<std::uint32_t> cell_index_;
+  double scan_radius2_ = 0.0;
+  std::uint32_t cell_capacity_ = 8;  // a multiple of 4
+  struct alignas(64) CentrePack {
+    float x[4], y[4], z[4];
+    std::uint32_t index[4];
+  };
+  BigVector<CentrePack> cell_packs_;  // cell_capacity_ / 4 per cell
+  CentrePack& pack_of(std::size_t cell, std::uint32_t slot) {
+    return cell_packs_[cell * (cell_capacity_ / 4) + slot / 4];
+  }
   std::vector<std::uint32_t> cell_count_;
   std::vector<std::uint32_t> slot_;  // where particle i sits in its cell
   void grow_cells();

@@ -24,15 +24,13 @@ std::uint32_t HardSphereEngine::cell_of(double x, double y, double z) const {
 void HardSphereEngine::grow_cells() {
   const std::uint32_t grown = cell_capacity_ + 8;
   const std::size_t cells = cell_count_.size();
-  const auto regrow = [&](auto& v) {
-    std::remove_reference_t<decltype(v)> w(cells * grown);
-    for (std::size_t c = 0; c < cells; ++c) std::copy_n(&v[c * cell_capacity_], cell_count_[c], &w[c * grown]);
-    v = std::move(w);
-  };
-  regrow(cell_x_);
-  regrow(cell_y_);
-  regrow(cell_z_);
-  regrow(cell_index_);
+  decltype(cell_packs_) packs(cells * grown / 4, CentrePack{});
+  for (std::size_t c = 0; c < cells; ++c) {
+    for (std::uint32_t k = 0; k < cell_count_[c]; k += 4) {
+      packs[c * (grown / 4) + k / 4] = cell_packs_[c * (cell_capacity_ / 4) + k / 4];
+    }
+  }
+  cell_packs_ = std::move(packs);
   cell_capacity_ = grown;
 }
 
@@ -41,47 +39,64 @@ void HardSphereEngine::insert_in_cell(std::uint32_t i) {
   if (cell_count_[cell] == cell_capacity_) grow_cells();
   bodies_[i].cell = cell;
   slot_[i] = cell_count_[cell]++;
-  const std::size_t at = std::size_t{cell} * cell_capacity_ + slot_[i];
-  cell_x_[at] = cx_[i];
-  cell_y_[at] = cy_[i];
-  cell_z_[at] = cz_[i];
-  cell_index_[at] = i;
+  CentrePack& p = pack_of(cell, slot_[i]);
+  const std::uint32_t lane = slot_[i] % 4;
+  p.x[lane] = static_cast<float>(cx_[i]);
+  p.y[lane] = static_cast<float>(cy_[i]);
+  p.z[lane] = static_cast<float>(cz_[i]);
+  p.index[lane] = i;
 }
 
 void HardSphereEngine::remove_from_cell(std::uint32_t i) {
   const std::uint32_t cell = bodies_[i].cell;
-  const std::size_t base = std::size_t{cell} * cell_capacity_;
-  const std::size_t last = base + --cell_count_[cell];
-  const std::size_t at = base + slot_[i];
-  cell_x_[at] = cell_x_[last];
-  cell_y_[at] = cell_y_[last];
-  cell_z_[at] = cell_z_[last];
-  cell_index_[at] = cell_index_[last];
-  slot_[cell_index_[at]] = slot_[i];
+  const std::uint32_t last = --cell_count_[cell];
+  const CentrePack& from = pack_of(cell, last);
+  CentrePack& to = pack_of(cell, slot_[i]);
+  const std::uint32_t a = slot_[i] % 4, b = last % 4;
+  to.x[a] = from.x[b];
+  to.y[a] = from.y[b];
+  to.z[a] = from.z[b];
+  to.index[a] = from.index[b];
+  slot_[to.index[a]] = slot_[i];
 }
 
-// Calls visit(j, r2) for every centre j != i within the list radius of c_i, scanning the
-// stencil of cells around i's cell a pack of centres at a time.
+// Calls visit(j) for every centre j != i within the list radius of c_i (and a few a hair
+// beyond it, see scan_radius2_), scanning the stencil of cells around i's cell four
+// centres at a time.
 template <class Visit>
 void HardSphereEngine::for_each_center_near(std::uint32_t i, Visit visit) const {
-  using namespace simd;
   const double xi = cx_[i], yi = cy_[i], zi = cz_[i];
-  const Pack radius2 = set1(list_radius2_);
+  const auto radius2 = static_cast<float>(scan_radius2_);
+  const std::uint32_t packs_per_cell = cell_capacity_ / 4;
+  // The lanes (bits 0-3) of a pack whose centres, shifted by (bx, by, bz), are within the radius.
+  const auto near_lanes = [&](const CentrePack& p, float bx, float by, float bz) {
+#if defined(__SSE2__)
+    const __m128 dx = _mm_add_ps(_mm_load_ps(p.x), _mm_set1_ps(bx));
+    const __m128 dy = _mm_add_ps(_mm_load_ps(p.y), _mm_set1_ps(by));
+    const __m128 dz = _mm_add_ps(_mm_load_ps(p.z), _mm_set1_ps(bz));
+    const __m128 r2 = _mm_add_ps(_mm_add_ps(_mm_mul_ps(dx, dx), _mm_mul_ps(dy, dy)), _mm_mul_ps(dz, dz));
+    return static_cast<unsigned>(_mm_movemask_ps(_mm_cmplt_ps(r2, _mm_set1_ps(radius2))));
+#else
+    unsigned lanes = 0;
+    for (int l = 0; l < 4; ++l) {
+      const float dx = p.x[l] + bx, dy = p.y[l] + by, dz = p.z[l] + bz;
+      if (dx * dx + dy * dy + dz * dz < radius2) lanes |= 1U << l;
+    }
+    return lanes;
+#endif
+  };
   const auto scan_cell = [&](std::size_t c, double sx, double sy, double sz) {
-    const std::size_t base = c * cell_capacity_;
+    const CentrePack* packs = &cell_packs_[c * packs_per_cell];
     const std::uint32_t count = cell_count_[c];
-    const Pack bx = set1(sx - xi), by = set1(sy - yi), bz = set1(sz - zi);
-    for (std::uint32_t k = 0; k < count; k += width) {
-      const Pack dx = add(load(&cell_x_[base + k]), bx);
-      const Pack dy = add(load(&cell_y_[base + k]), by);
-      const Pack dz = add(load(&cell_z_[base + k]), bz);
-      const Pack r2 = add(add(mul(dx, dx), mul(dy, dy)), mul(dz, dz));
-      unsigned hits = bits(less(r2, radius2));
-      if (count - k < static_cast<std::uint32_t>(width)) hits &= (1U << (count - k)) - 1U;
+    const auto bx = static_cast<float>(sx - xi), by = static_cast<float>(sy - yi), bz = static_cast<float>(sz - zi);
+    for (std::uint32_t k = 0; k < count; k += 4) {
+      const CentrePack& p = packs[k / 4];
+      unsigned hits = near_lanes(p, bx, by, bz);
+      if (count - k < 4U) hits &= (1U << (count - k)) - 1U;
       while (hits != 0) {
         const int lane = __builtin_ctz(hits);
         hits &= hits - 1U;
-        const std::uint32_t j = cell_index_[base + k + static_cast<std::uint32_t>(lane)];
+        const std::uint32_t j = p.index[lane];
         if (j != i) visit(j);
       }
     }
@@ -89,9 +104,11 @@ void HardSphereEngine::for_each_center_near(std::uint32_t i, Visit visit) const 
   if (cells_per_side_ == 1) {
     // A small box: every centre, by minimum image.
     for (std::uint32_t k = 0; k < cell_count_[0]; ++k) {
-      const std::uint32_t j = cell_index_[k];
-      const double dx = min_image(cell_x_[k] - xi), dy = min_image(cell_y_[k] - yi), dz = min_image(cell_z_[k] - zi);
-      if (j != i && dx * dx + dy * dy + dz * dz < list_radius2_) visit(j);
+      const CentrePack& p = cell_packs_[k / 4];
+      const std::uint32_t lane = k % 4;
+      const std::uint32_t j = p.index[lane];
+      const double dx = min_image(p.x[lane] - xi), dy = min_image(p.y[lane] - yi), dz = min_image(p.z[lane] - zi);
+      if (j != i && dx * dx + dy * dy + dz * dz < scan_radius2_) visit(j);
     }
     return;
   }

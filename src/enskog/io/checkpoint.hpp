@@ -26,7 +26,7 @@
 
 namespace enskog {
 
-inline constexpr std::uint32_t checkpoint_format_version = 2;  // 2: the snapshot observer
+inline constexpr std::uint32_t checkpoint_format_version = 3;  // 2: the snapshot observer; 3: single-precision cell centres
 inline constexpr std::size_t checkpoint_header_size = 32;
 
 // FNV-1a, 64 bits.
