@@ -4,7 +4,8 @@
 # timed after melting (bench/bench_edmd.cpp). This machine's speed wanders by 10-30 %
 # from minute to minute, so each point runs REPEATS times (default 3) and the best rate
 # is reported, beside the target of issue 3 (twice the rate quoted there for the fastest
-# public EDMD code; that code is not run here).
+# public EDMD code). bench/edmd_vs_smallenburg.sh runs that code beside this one, which
+# is the fairer test on a machine whose speed wanders.
 # usage: [REPEATS=3] [COLLISIONS=5e6] bench/edmd_speed.sh
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
