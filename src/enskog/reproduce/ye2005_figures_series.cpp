@@ -172,25 +172,21 @@ FigureReport figure_series(const Context& c, int number, const std::vector<doubl
       }
     }
     if (number == 7 && d == 1) {
-      // The elastic references from the same starts (seed 1 drawn; every start in the table).
-      for (const double phi : phis) {
-        for (const int seed : c.study.fig7_seeds) {
-          const auto dir = c.results.dir(with_seed("fig07/elastic_phi=" + p2(phi), seed));
-          if (dir.empty()) continue;
-          const std::string series = with_seed("elastic_phi=" + p2(phi), seed);
-          if (seed == 1) {
-            add_series(table, p, file, CsvTable(dir / "timeseries.csv"), series, "phi = " + p2(phi) + ", elastic",
-                       color++);
-          } else {
-            for (const auto& [tt, yy] : smoothed(CsvTable(dir / "timeseries.csv"))) table.add(series, {tt, yy});
+      // Every start's run into the table; the elastic references of the first start are
+      // drawn too (the driven first start is drawn above).
+      for (const std::string kind : {"elastic", "random_acceleration"}) {
+        for (const double phi : phis) {
+          for (const int seed : c.study.fig7_seeds) {
+            const std::string series = with_seed(kind + "_phi=" + p2(phi), seed);
+            const auto dir = c.results.dir("fig07/" + series);
+            if (dir.empty() || (seed == 1 && kind != "elastic")) continue;
+            const CsvTable ts(dir / "timeseries.csv");
+            if (seed == 1) {
+              add_series(table, p, file, ts, series, "phi = " + p2(phi) + ", elastic", color++);
+            } else {
+              for (const auto& [tt, yy] : smoothed(ts)) table.add(series, {tt, yy});
+            }
           }
-        }
-        for (const int seed : c.study.fig7_seeds) {
-          if (seed == 1) continue;
-          const auto dir = c.results.dir(with_seed("fig07/random_acceleration_phi=" + p2(phi), seed));
-          if (dir.empty()) continue;
-          const std::string series = with_seed("random_acceleration_phi=" + p2(phi), seed);
-          for (const auto& [tt, yy] : smoothed(CsvTable(dir / "timeseries.csv"))) table.add(series, {tt, yy});
         }
       }
     }
