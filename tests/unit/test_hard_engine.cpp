@@ -1,9 +1,9 @@
 // The event-driven hard-sphere engine on small systems: no two spheres ever overlap
 // (checked by brute force after every event), momentum and (for e = 1) energy are
 // conserved, inelastic collisions only remove energy, overlapping input is refused, a
-// head-on pair meets at the analytic times, neither a velocity rescale nor the
-// neighbour-shell skin changes the trajectory, and the engine reproduces a brute-force
-// event-driven run collision by collision.
+// head-on pair meets at the analytic times, neither a velocity rescale, the
+// neighbour-shell skin nor the width of the list entries changes the trajectory, and
+// the engine reproduces a brute-force event-driven run collision by collision.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -264,6 +264,25 @@ TEST(HardEngine, TrajectoryDoesNotDependOnTheSkin) {
   EXPECT_LT(largest_difference(a, b), 1e-9 * a.diameter);
   RecordProperty("collisions", ::testing::PrintToString(engine_a.collisions()));
   RecordProperty("largest_position_difference", ::testing::PrintToString(largest_difference(a, b)));
+}
+
+TEST(HardEngine, TrajectoryDoesNotDependOnTheListEntryWidth) {
+  const System start = small_system({256, "random", 0.45}, 7);
+  System a = start;
+  System b = start;
+  HardEngineSettings narrow;
+  HardEngineSettings wide;
+  wide.wide_lists = true;
+  HardSphereEngine engine_a(a, narrow);
+  HardSphereEngine engine_b(b, wide);
+  engine_a.advance_to(3.0);
+  engine_b.advance_to(3.0);
+  EXPECT_GT(engine_a.collisions(), 2000U);
+  EXPECT_GT(engine_a.list_rebuilds(), 200U);
+  EXPECT_EQ(engine_a.collisions(), engine_b.collisions());
+  EXPECT_EQ(engine_a.list_rebuilds(), engine_b.list_rebuilds());
+  EXPECT_EQ(largest_difference(a, b), 0.0);
+  EXPECT_EQ(largest_velocity_difference(a, b), 0.0);
 }
 
 // The reference the engine is checked against: every pair tested before every

@@ -92,19 +92,20 @@ HardSphereEngine::HardSphereEngine(System& system, const HardEngineSettings& set
   }
   events_.assign(n, Event{shell_exit, 0});
   calendar_.reset(n);
-  neighbor_count_.assign(n, 0);
+  mark_.assign(n, 0);
   // List room: the expected neighbour count (the list sphere at the mean density, plus
-  // half again for fluctuations) and a pack of padding; lists grow in steps when one fills.
+  // half again for fluctuations) and a pack of padding; lists grow when one fills.
   {
     const double volume = 4.0 / 3.0 * 3.14159265358979 * std::pow(list_diameter + settings.skin, 3);
     const double expected = volume * static_cast<double>(n) / system.box.volume();
-    capacity_ = (static_cast<std::uint32_t>(1.5 * expected) + 2 * simd::width + 3U) & ~3U;
+    const auto room = static_cast<std::uint32_t>(1.5 * expected) + simd::width;
+    if (n <= std::numeric_limits<std::uint16_t>::max() && !settings.wide_lists) {  // entry n is the padding
+      lists_ = NeighborLists<std::uint16_t>(n, room, simd::width);
+    } else {
+      lists_ = NeighborLists<std::uint32_t>(n, room, simd::width);
+    }
   }
-  neighbors_.assign(n * capacity_, 0);
-  reverse_.assign(n * capacity_, 0);
-  cx_.resize(n);
-  cy_.resize(n);
-  cz_.resize(n);
+  centres_.resize(n);
   reach_ = settings.cell_reach;
   cells_per_side_ = static_cast<int>(std::floor(length_ * reach_ / (list_diameter + settings.skin)));
   if (cells_per_side_ < 2 * reach_ + 1) cells_per_side_ = 1;  // the stencil would visit cells twice
@@ -158,17 +159,18 @@ PackedBodies gather(const Body* const* b) {
 
 }  // namespace
 
-template <bool Growing>
-void HardSphereEngine::predict_pack(std::uint32_t i) {
+template <bool Growing, class Lists>
+void HardSphereEngine::predict_pack(std::uint32_t i, Lists& lists) {
   using namespace simd;
   Body& bi = bodies_[i];
   move_to_now(bi);
-  const double exit =
-      shell_exit_time({bi.x - cx_[i], bi.y - cy_[i], bi.z - cz_[i]}, {bi.vx, bi.vy, bi.vz}, half_skin2_);
-  std::uint32_t* list = &neighbors_[std::size_t{i} * capacity_];
-  const std::uint32_t count = neighbor_count_[i];
+  const double exit = shell_exit_time({bi.x - centres_[i].x, bi.y - centres_[i].y, bi.z - centres_[i].z},
+                                      {bi.vx, bi.vy, bi.vz}, half_skin2_);
+  auto* list = lists.row(i);
+  const std::uint32_t count = lists.count(i);
   // Pad the last pack with the body that never collides (lists keep `width` spare slots).
-  for (int l = 0; l < width; ++l) list[count + static_cast<std::uint32_t>(l)] = static_cast<std::uint32_t>(n_);
+  using Index = std::remove_reference_t<decltype(*list)>;
+  for (int l = 0; l < width; ++l) list[count + static_cast<std::uint32_t>(l)] = static_cast<Index>(n_);
   const Body* bodies = bodies_.data();
   const Pack xi = set1(bi.x), yi = set1(bi.y), zi = set1(bi.z);
   const Pack vxi = set1(bi.vx), vyi = set1(bi.vy), vzi = set1(bi.vz);
@@ -270,6 +272,8 @@ bool HardSphereEngine::advance_to(double t, std::uint64_t collision_limit) {
     now_ = calendar_.next_time();
     const auto i = static_cast<std::uint32_t>(calendar_.next());
     const Event ev = events_[i];
+    prefetch_own_data(i);
+    if (ev.partner != shell_exit) prefetch_own_data(static_cast<std::uint32_t>(ev.partner));
     if (ev.partner == shell_exit) {
       rebuild_list(i);
       predict(i);
@@ -355,7 +359,9 @@ void HardSphereEngine::scale_velocities(double s) {
 
 double HardSphereEngine::mean_neighbors() const {
   double sum = 0.0;
-  for (const auto c : neighbor_count_) sum += c;
+  with_lists([&](const auto& lists) {
+    for (const auto c : lists.counts()) sum += c;
+  });
   return bodies_.empty() ? 0.0 : sum / static_cast<double>(n_);
 }
 
@@ -383,13 +389,8 @@ void HardSphereEngine::save_state(CheckpointWriter& out) const {
   std::vector<double> event_times(n_);
   for (std::size_t i = 0; i < n_; ++i) event_times[i] = calendar_.time(i);
   out.put(event_times);
-  out.put(capacity_);
-  out.put(neighbors_);
-  out.put(reverse_);
-  out.put(neighbor_count_);
-  out.put(cx_);
-  out.put(cy_);
-  out.put(cz_);
+  with_lists([&](const auto& lists) { lists.save(out); });
+  out.put(centres_);
   out.put(cell_capacity_);
   out.put(cell_packs_);
   out.put(cell_count_);
@@ -419,19 +420,8 @@ void HardSphereEngine::restore_state(CheckpointReader& in) {
     }
   }
   calendar_.set_all(n_, [&](std::size_t i) { return event_times[i]; });
-  in.get(capacity_);
-  in.get_sized(neighbors_, n_ * capacity_, "the neighbour lists");
-  in.get_sized(reverse_, n_ * capacity_, "the neighbour lists");
-  in.get_sized(neighbor_count_, n_, "the neighbour counts");
-  for (std::size_t k = 0; k < neighbors_.size(); ++k) {
-    if (neighbors_[k] > n_) in.fail("a neighbour is out of range");
-  }
-  for (const auto c : neighbor_count_) {
-    if (c > capacity_) in.fail("a neighbour count exceeds the list room");
-  }
-  in.get_sized(cx_, n_, "the shell centres");
-  in.get_sized(cy_, n_, "the shell centres");
-  in.get_sized(cz_, n_, "the shell centres");
+  with_lists([&](auto& lists) { lists.restore(in, n_); });
+  in.get_sized(centres_, n_, "the shell centres");
   const std::size_t cells = cell_count_.size();
   in.get(cell_capacity_);
   if (cell_capacity_ % 4 != 0) in.fail("the cell room is not a whole number of packs");

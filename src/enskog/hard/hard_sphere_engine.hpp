@@ -20,11 +20,13 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <variant>
 #include <vector>
 
 #include "enskog/core/huge_page_allocator.hpp"
 #include "enskog/core/system.hpp"
 #include "enskog/hard/event_calendar.hpp"
+#include "enskog/hard/neighbor_lists.hpp"
 #include "enskog/io/checkpoint.hpp"
 
 namespace enskog {
@@ -39,6 +41,7 @@ struct HardEngineSettings {
   double growth_rate = 0.0;
   double list_diameter = 0.0;    // 0: the System's diameter
   bool sort_by_position = true;  // reorder the System's store along a Morton curve at the start
+  bool wide_lists = false;       // 32-bit list entries even where 16 bits would do (for tests)
 };
 
 // What the collisions did since the last reset, for the observers: the collisional
@@ -107,12 +110,20 @@ class HardSphereEngine {
 
   void build_all_lists();
   void rebuild_list(std::uint32_t i);
-  void add_pair(std::uint32_t i, std::uint32_t j);
-  void remove_all_pairs(std::uint32_t i);
-  void grow_lists();
-  void predict(std::uint32_t i) { growth_ == 0.0 ? predict_pack<false>(i) : predict_pack<true>(i); }
-  template <bool Growing>
-  void predict_pack(std::uint32_t i);
+  template <class Lists>
+  void refill_list(std::uint32_t i, Lists& lists);
+  void predict(std::uint32_t i) {
+    with_lists([&](auto& lists) { growth_ == 0.0 ? predict_pack<false>(i, lists) : predict_pack<true>(i, lists); });
+  }
+  template <bool Growing, class Lists>
+  void predict_pack(std::uint32_t i, Lists& lists);
+  // Starts loading what a prediction of i reads first (its body, shell centre and list),
+  // so that these misses overlap instead of following each other.
+  void prefetch_own_data(std::uint32_t i) const {
+    __builtin_prefetch(&bodies_[i]);
+    __builtin_prefetch(&centres_[i]);
+    with_lists([&](const auto& lists) { __builtin_prefetch(lists.row(i)); });
+  }
   void collide_pair(std::uint32_t i, std::uint32_t j);
   // A delayed state brought to now (the flight is straight).
   void move_to_now(Body& b) const {
@@ -127,7 +138,12 @@ class HardSphereEngine {
   void insert_in_cell(std::uint32_t i);
   void remove_from_cell(std::uint32_t i);
   template <class Visit>
-  void for_each_center_near(std::uint32_t i, Visit visit) const;
+  void for_each_center_near(std::uint32_t i, Visit visit);
+  struct StencilCell {  // a cell of a scan and the shift that brings it next to the centre
+    std::size_t cell;
+    double sx, sy, sz;
+  };
+  std::vector<StencilCell> stencil_;
   void check_collapse();
 
   System& system_;
@@ -142,12 +158,30 @@ class HardSphereEngine {
   BigVector<Body> bodies_;
   std::vector<Event> events_;
   EventCalendar calendar_;
-  // Neighbour lists: fixed capacity per particle, grown when one fills; reverse_ holds
-  // where each entry's mirror sits in the other particle's list.
-  BigVector<std::uint32_t> neighbors_;
-  BigVector<std::uint16_t> reverse_;
-  std::vector<std::uint32_t> neighbor_count_;
-  std::uint32_t capacity_ = 16;  // set from the density in the constructor
+  // Neighbour lists, with 16-bit entries where N allows (see neighbor_lists.hpp).
+  std::variant<NeighborLists<std::uint16_t>, NeighborLists<std::uint32_t>> lists_;
+  // Calls f(lists) with the lists at their entry width.
+  template <class F>
+  void with_lists(F&& f) {
+    if (auto* narrow = std::get_if<NeighborLists<std::uint16_t>>(&lists_)) {
+      f(*narrow);
+    } else {
+      f(std::get<NeighborLists<std::uint32_t>>(lists_));
+    }
+  }
+  template <class F>
+  void with_lists(F&& f) const {
+    if (const auto* narrow = std::get_if<NeighborLists<std::uint16_t>>(&lists_)) {
+      f(*narrow);
+    } else {
+      f(std::get<NeighborLists<std::uint32_t>>(lists_));
+    }
+  }
+  // Scratch of a rebuild: the centres now near, and a mark per particle (epochs, so that
+  // nothing is cleared between rebuilds).
+  std::vector<std::uint32_t> arrivals_;
+  std::vector<std::uint32_t> mark_;
+  std::uint32_t mark_epoch_ = 0;
   // Shell centres, and a cell grid over them: cells of at least (d + skin) / reach, a
   // stencil of (2 reach + 1)^3 cells, each cell a contiguous block of its centres, four
   // to a cache line in single precision (a scan then loads one line per four centres
@@ -155,7 +189,10 @@ class HardSphereEngine {
   // at N = 32000). Single precision chooses list members with a margin (scan_radius2_):
   // a list may hold a pair a hair beyond d + skin, which cannot collide before one of
   // the two rebuilds, so the events are the same.
-  std::vector<double> cx_, cy_, cz_;
+  struct alignas(32) Centre {  // one line per prediction's shell exit, where three arrays cost three
+    double x, y, z, unused;
+  };
+  std::vector<Centre> centres_;
   int cells_per_side_ = 1;
   int reach_ = 1;
   double cell_size_ = 0.0;

@@ -1,10 +1,11 @@
 // The neighbour shells of the event-driven engine: the cell grid of shell centres, the
 // symmetric neighbour lists with O(1) pair removal, and a particle's list rebuild when
-// it leaves its shell (see hard_sphere_engine.hpp for the scheme).
+// it leaves its shell (which touches only the pairs that change) (see hard_sphere_engine.hpp for the scheme).
 #include <fmt/format.h>
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <type_traits>
 
 #include "enskog/core/error.hpp"
@@ -35,15 +36,16 @@ void HardSphereEngine::grow_cells() {
 }
 
 void HardSphereEngine::insert_in_cell(std::uint32_t i) {
-  const std::uint32_t cell = cell_of(cx_[i], cy_[i], cz_[i]);
+  const Centre& c = centres_[i];
+  const std::uint32_t cell = cell_of(c.x, c.y, c.z);
   if (cell_count_[cell] == cell_capacity_) grow_cells();
   bodies_[i].cell = cell;
   slot_[i] = cell_count_[cell]++;
   CentrePack& p = pack_of(cell, slot_[i]);
   const std::uint32_t lane = slot_[i] % 4;
-  p.x[lane] = static_cast<float>(cx_[i]);
-  p.y[lane] = static_cast<float>(cy_[i]);
-  p.z[lane] = static_cast<float>(cz_[i]);
+  p.x[lane] = static_cast<float>(c.x);
+  p.y[lane] = static_cast<float>(c.y);
+  p.z[lane] = static_cast<float>(c.z);
   p.index[lane] = i;
 }
 
@@ -64,8 +66,8 @@ void HardSphereEngine::remove_from_cell(std::uint32_t i) {
 // beyond it, see scan_radius2_), scanning the stencil of cells around i's cell four
 // centres at a time.
 template <class Visit>
-void HardSphereEngine::for_each_center_near(std::uint32_t i, Visit visit) const {
-  const double xi = cx_[i], yi = cy_[i], zi = cz_[i];
+void HardSphereEngine::for_each_center_near(std::uint32_t i, Visit visit) {
+  const double xi = centres_[i].x, yi = centres_[i].y, zi = centres_[i].z;
   const auto radius2 = static_cast<float>(scan_radius2_);
   const std::uint32_t packs_per_cell = cell_capacity_ / 4;
   // The lanes (bits 0-3) of a pack whose centres, shifted by (bx, by, bz), are within the radius.
@@ -113,6 +115,7 @@ void HardSphereEngine::for_each_center_near(std::uint32_t i, Visit visit) const 
     return;
   }
   const int m = cells_per_side_;
+  stencil_.clear();
   const auto cell = static_cast<int>(bodies_[i].cell);
   const int ix = cell / (m * m), iy = (cell / m) % m, iz = cell % m;
   // A neighbouring cell index and the shift that brings its centres next to i.
@@ -141,56 +144,16 @@ void HardSphereEngine::for_each_center_near(std::uint32_t i, Visit visit) const 
         double sz = 0.0;
         const int cz = wrap(iz + oz, sz);
         const auto side = static_cast<std::size_t>(m);
-        scan_cell(
-            (static_cast<std::size_t>(cx) * side + static_cast<std::size_t>(cy)) * side + static_cast<std::size_t>(cz),
-            sx, sy, sz);
+        const std::size_t c =
+            (static_cast<std::size_t>(cx) * side + static_cast<std::size_t>(cy)) * side + static_cast<std::size_t>(cz);
+        stencil_.push_back(StencilCell{c, sx, sy, sz});
       }
     }
   }
-}
-
-void HardSphereEngine::grow_lists() {
-  const std::uint32_t grown = capacity_ + 8;
-  if (grown > 65535) throw Error("hard-sphere engine: more than 65535 neighbours in one list (run.skin too large?)");
-  const auto regrow = [&](auto& v) {
-    std::remove_reference_t<decltype(v)> w(n_ * grown, 0);
-    for (std::size_t i = 0; i < n_; ++i) std::copy_n(&v[i * capacity_], neighbor_count_[i], &w[i * grown]);
-    v = std::move(w);
-  };
-  regrow(neighbors_);
-  regrow(reverse_);
-  capacity_ = grown;
-}
-
-// Lists are symmetric, and each entry knows where its mirror sits in the other list,
-// so that a pair is removed in O(1).
-void HardSphereEngine::add_pair(std::uint32_t i, std::uint32_t j) {
-  if (std::max(neighbor_count_[i], neighbor_count_[j]) + simd::width >= capacity_) grow_lists();
-  const std::uint32_t a = neighbor_count_[i]++;
-  const std::uint32_t b = neighbor_count_[j]++;
-  neighbors_[std::size_t{i} * capacity_ + a] = j;
-  reverse_[std::size_t{i} * capacity_ + a] = static_cast<std::uint16_t>(b);
-  neighbors_[std::size_t{j} * capacity_ + b] = i;
-  reverse_[std::size_t{j} * capacity_ + b] = static_cast<std::uint16_t>(a);
-}
-
-void HardSphereEngine::remove_all_pairs(std::uint32_t i) {
-  const std::size_t base_i = std::size_t{i} * capacity_;
-  for (std::uint32_t a = 0; a < neighbor_count_[i]; ++a) {
-    const std::uint32_t j = neighbors_[base_i + a];
-    const std::size_t base_j = std::size_t{j} * capacity_;
-    const std::uint32_t b = reverse_[base_i + a];
-    const std::uint32_t last = --neighbor_count_[j];
-    if (b != last) {
-      // Move j's last entry (pointing at m, mirrored at m's slot c) into the hole.
-      const std::uint32_t m = neighbors_[base_j + last];
-      const std::uint32_t c = reverse_[base_j + last];
-      neighbors_[base_j + b] = m;
-      reverse_[base_j + b] = static_cast<std::uint16_t>(c);
-      reverse_[std::size_t{m} * capacity_ + c] = static_cast<std::uint16_t>(b);
-    }
-  }
-  neighbor_count_[i] = 0;
+  // The cells' first packs are loaded together first: the scan's branches would keep
+  // them one after another.
+  for (const StencilCell& s : stencil_) __builtin_prefetch(&cell_packs_[s.cell * packs_per_cell]);
+  for (const StencilCell& s : stencil_) scan_cell(s.cell, s.sx, s.sy, s.sz);
 }
 
 void HardSphereEngine::build_all_lists() {
@@ -200,23 +163,53 @@ void HardSphereEngine::build_all_lists() {
     b.x -= length_ * std::floor(b.x * inv_length_);
     b.y -= length_ * std::floor(b.y * inv_length_);
     b.z -= length_ * std::floor(b.z * inv_length_);
-    cx_[i] = b.x;
-    cy_[i] = b.y;
-    cz_[i] = b.z;
+    centres_[i] = Centre{b.x, b.y, b.z, 0.0};
     insert_in_cell(i);
   }
   // Each pair once (j > i). Overlaps are refused here, where the state enters.
   for (std::uint32_t i = 0; i < n; ++i) {
     for_each_center_near(i, [&](std::uint32_t j) {
       if (j < i) return;
-      const double dx = min_image(cx_[j] - cx_[i]), dy = min_image(cy_[j] - cy_[i]), dz = min_image(cz_[j] - cz_[i]);
+      const Centre &a = centres_[i], &c = centres_[j];
+      const double dx = min_image(c.x - a.x), dy = min_image(c.y - a.y), dz = min_image(c.z - a.z);
       const double r2 = dx * dx + dy * dy + dz * dz;
       if (r2 < diameter0_ * diameter0_ * (1.0 - 1e-12)) {
         throw Error(fmt::format("hard spheres {} and {} overlap in the initial state (distance {:.9g} < d = {})",
                                 system_.particles.id[i], system_.particles.id[j], std::sqrt(r2), system_.diameter));
       }
-      add_pair(i, j);
+      with_lists([&](auto& lists) { lists.add_pair(i, j); });
     });
+  }
+}
+
+// Most pairs persist (the particle moved only skin/2), and those stay where they are:
+// only the lists of the neighbours that leave or arrive are touched. The new neighbours
+// are marked first.
+template <class Lists>
+void HardSphereEngine::refill_list(std::uint32_t i, Lists& lists) {
+  if (mark_epoch_ >= std::numeric_limits<std::uint32_t>::max() - 2) {
+    std::fill(mark_.begin(), mark_.end(), 0U);
+    mark_epoch_ = 0;
+  }
+  mark_epoch_ += 2;
+  const std::uint32_t fresh = mark_epoch_, kept = mark_epoch_ + 1;
+  arrivals_.clear();
+  for_each_center_near(i, [&](std::uint32_t j) {
+    arrivals_.push_back(j);
+    mark_[j] = fresh;
+  });
+  const auto* row = lists.row(i);
+  for (std::uint32_t a = 0; a < lists.count(i);) {
+    const std::uint32_t j = row[a];
+    if (mark_[j] == fresh) {
+      mark_[j] = kept;
+      ++a;
+    } else {
+      lists.remove_pair(i, a);  // position a now holds what was the last entry
+    }
+  }
+  for (const std::uint32_t j : arrivals_) {
+    if (mark_[j] == fresh) lists.add_pair(i, j);
   }
 }
 
@@ -231,13 +224,10 @@ void HardSphereEngine::rebuild_list(std::uint32_t i) {
       *u -= length_;
     }
   }
-  remove_all_pairs(i);
   remove_from_cell(i);
-  cx_[i] = b.x;
-  cy_[i] = b.y;
-  cz_[i] = b.z;
+  centres_[i] = Centre{b.x, b.y, b.z, 0.0};
   insert_in_cell(i);
-  for_each_center_near(i, [&](std::uint32_t j) { add_pair(i, j); });
+  with_lists([&](auto& lists) { refill_list(i, lists); });
   ++rebuilds_;
 }
 
