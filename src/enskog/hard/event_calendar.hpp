@@ -57,7 +57,16 @@ class EventCalendar {
     rebuild(0.0);
   }
 
-  // The particle of the earliest event and its time (never when there is none).
+  // The earliest event: its time (never when there is none) and particle.
+  struct Upcoming {
+    double time;
+    std::size_t particle;
+  };
+  [[nodiscard]] Upcoming upcoming() {
+    settle();
+    return {top_.time, top_.particle};
+  }
+  // Its particle and time alone.
   [[nodiscard]] std::size_t next() {
     settle();
     return top_.particle;

@@ -164,8 +164,6 @@ void HardSphereEngine::predict_pack(std::uint32_t i, Lists& lists) {
   using namespace simd;
   Body& bi = bodies_[i];
   move_to_now(bi);
-  const double exit = shell_exit_time({bi.x - centres_[i].x, bi.y - centres_[i].y, bi.z - centres_[i].z},
-                                      {bi.vx, bi.vy, bi.vz}, half_skin2_);
   auto* list = lists.row(i);
   const std::uint32_t count = lists.count(i);
   // Pad the last pack with the body that never collides (lists keep `width` spare slots).
@@ -178,8 +176,8 @@ void HardSphereEngine::predict_pack(std::uint32_t i, Lists& lists) {
   const double sigma = diameter();
   const Pack d2 = set1(sigma * sigma), infinite = set1(never), magic = set1(round_magic);
   const Pack growth_diameter = set1(sigma * growth_), growth2 = set1(growth_ * growth_);
-  // Per lane: the earliest time so far and the list position it came from (-1: the exit).
-  Pack best = set1(exit);
+  // Per lane: the earliest collision so far and its list position (-1: none yet).
+  Pack best = infinite;
   Pack best_at = set1(-1.0);
   alignas(32) double lane_positions[width];
   for (int l = 0; l < width; ++l) lane_positions[l] = l;
@@ -211,10 +209,24 @@ void HardSphereEngine::predict_pack(std::uint32_t i, Lists& lists) {
   for (int l = 1; l < width; ++l) {
     if (times[l] < times[lane] || (times[l] == times[lane] && where[l] < where[lane])) lane = l;
   }
-  const std::int32_t partner =
+  double time = times[lane];
+  std::int32_t partner =
       where[lane] < 0.0 ? shell_exit : static_cast<std::int32_t>(list[static_cast<int>(where[lane])]);
+  // The shell exit (first on a tie), worked out only where it may come first: the distance
+  // from the centre is convex in time, so a particle still inside its shell at the
+  // collision has not left it before. Most predictions skip a square root and a division.
+  const Vec3 from_centre{bi.x - centres_[i].x, bi.y - centres_[i].y, bi.z - centres_[i].z};
+  const Vec3 velocity{bi.vx, bi.vy, bi.vz};
+  const Vec3 at_collision = from_centre + velocity * time;
+  if (!(time < never) || !(dot(at_collision, at_collision) < half_skin2_)) {
+    const double exit = shell_exit_time(from_centre, velocity, half_skin2_);
+    if (exit <= time) {
+      time = exit;
+      partner = shell_exit;
+    }
+  }
   events_[i] = Event{partner, partner >= 0 ? bodies_[static_cast<std::size_t>(partner)].count : 0U};
-  calendar_.set(i, now_ + times[lane]);
+  calendar_.set(i, now_ + time);
 }
 
 void HardSphereEngine::collide_pair(std::uint32_t i, std::uint32_t j) {
@@ -263,14 +275,16 @@ void HardSphereEngine::check_collapse() {
 bool HardSphereEngine::advance_to(double t, std::uint64_t collision_limit) {
   if (!(t >= now_)) throw Error(fmt::format("hard-sphere engine: cannot advance to t = {} before now ({})", t, now_));
   bool reached = true;
-  while (calendar_.next_time() < t) {
+  for (;;) {
+    const auto next = calendar_.upcoming();
+    if (!(next.time < t)) break;
     if (collisions_ >= collision_limit) {
       t = now_;
       reached = false;
       break;
     }
-    now_ = calendar_.next_time();
-    const auto i = static_cast<std::uint32_t>(calendar_.next());
+    now_ = next.time;
+    const auto i = static_cast<std::uint32_t>(next.particle);
     const Event ev = events_[i];
     prefetch_own_data(i);
     if (ev.partner != shell_exit) prefetch_own_data(static_cast<std::uint32_t>(ev.partner));
