@@ -14,8 +14,9 @@ bench=${ENSKOG_EDMD_BENCH:-$root/build/release/bench/enskog_edmd_bench}
 [[ -x $bench ]] || { echo "build first: cmake --preset release && cmake --build --preset release" >&2; exit 1; }
 repeats=${REPEATS:-3}
 collisions=${COLLISIONS:-5e6}
-# N phi skin target (collisions/s); the skins are the fastest measured at each phi.
-points=("500 0.3 2.0 1.2e6" "500 0.45 1.4 1.94e6" "32000 0.3 2.0 7.4e5" "32000 0.45 1.4 1.18e6")
+# N phi skin target (collisions/s); the skins are the fastest measured at each point
+# (smaller at N = 32000, where shorter lists leave more of the cache to the rest).
+points=("500 0.3 2.0 1.2e6" "500 0.45 1.4 1.94e6" "32000 0.3 1.4 7.4e5" "32000 0.45 1.0 1.18e6")
 printf "%6s %5s %5s %14s %12s %7s %10s %9s\n" N phi skin collisions/s target ratio neighbours rebuilds
 for point in "${points[@]}"; do
   read -r n phi skin target <<<"$point"

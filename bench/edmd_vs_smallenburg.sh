@@ -30,7 +30,8 @@ collisions=${COLLISIONS:-4e6}
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 
-# N phi skin(enskog) T1 collisions-per-particle-per-time-unit (theirs: d = 1, m = 1, kT = 1)
+# N phi skin(enskog, the fastest measured at each point) T1 collisions-per-particle-per-time-unit
+# (theirs: d = 1, m = 1, kT = 1; their shell stays at its default, 1.5 diameters)
 points=("500 0.3 2.0 4 5.05" "500 0.45 1.4 1.5 14.2" "32000 0.3 1.4 4 5.05" "32000 0.45 1.0 1.5 14.2")
 
 # Compiles their code for one point and end time; prints the binary's path.

@@ -93,6 +93,7 @@ HardSphereEngine::HardSphereEngine(System& system, const HardEngineSettings& set
   events_.assign(n, Event{shell_exit, 0});
   calendar_.reset(n);
   mark_.assign(n, 0);
+  prefetch_rows_ = n >= 8192;  // the bodies and list rows then outgrow a 1 MB L2 cache
   // List room: the expected neighbour count (the list sphere at the mean density, plus
   // half again for fluctuations) and a pack of padding; lists grow when one fills.
   {

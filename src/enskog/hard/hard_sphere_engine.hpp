@@ -182,6 +182,7 @@ class HardSphereEngine {
   std::vector<std::uint32_t> arrivals_;
   std::vector<std::uint32_t> mark_;
   std::uint32_t mark_epoch_ = 0;
+  bool prefetch_rows_ = false;  // whether a rebuild prefetches the rows it will change (large N)
   // Shell centres, and a cell grid over them: cells of at least (d + skin) / reach, a
   // stencil of (2 reach + 1)^3 cells, each cell a contiguous block of its centres, four
   // to a cache line in single precision (a scan then loads one line per four centres

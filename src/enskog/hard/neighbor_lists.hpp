@@ -40,6 +40,12 @@ class NeighborLists {
   [[nodiscard]] std::uint32_t capacity() const { return capacity_; }
   [[nodiscard]] const std::vector<std::uint32_t>& counts() const { return counts_; }
 
+  // Starts loading row i (its start and its end, mostly one line).
+  void prefetch(std::uint32_t i) const {
+    __builtin_prefetch(row(i));
+    __builtin_prefetch(row(i) + counts_[i]);
+  }
+
   void add_pair(std::uint32_t i, std::uint32_t j) {
     if (std::max(counts_[i], counts_[j]) + spare_ >= capacity_) grow();
     row(i)[counts_[i]++] = static_cast<Index>(j);
