@@ -163,18 +163,18 @@ class HardSphereEngine {
   // Calls f(lists) with the lists at their entry width.
   template <class F>
   void with_lists(F&& f) {
-    if (auto* narrow = std::get_if<NeighborLists<std::uint16_t>>(&lists_)) {
-      f(*narrow);
-    } else {
-      f(std::get<NeighborLists<std::uint32_t>>(lists_));
-    }
+    visit_lists(lists_, f);
   }
   template <class F>
   void with_lists(F&& f) const {
-    if (const auto* narrow = std::get_if<NeighborLists<std::uint16_t>>(&lists_)) {
+    visit_lists(lists_, f);
+  }
+  template <class Variant, class F>
+  static void visit_lists(Variant& lists, F& f) {
+    if (auto* narrow = std::get_if<0>(&lists)) {
       f(*narrow);
     } else {
-      f(std::get<NeighborLists<std::uint32_t>>(lists_));
+      f(std::get<1>(lists));
     }
   }
   // Scratch of a rebuild: the centres now near, and a mark per particle (epochs, so that

@@ -69,7 +69,6 @@ template <class Visit>
 void HardSphereEngine::for_each_center_near(std::uint32_t i, Visit visit) {
   const double xi = centres_[i].x, yi = centres_[i].y, zi = centres_[i].z;
   const auto radius2 = static_cast<float>(scan_radius2_);
-  const std::uint32_t packs_per_cell = cell_capacity_ / 4;
   // The lanes (bits 0-3) of a pack whose centres, shifted by (bx, by, bz), are within the radius.
   const auto near_lanes = [&](const CentrePack& p, float bx, float by, float bz) {
 #if defined(__SSE2__)
@@ -88,7 +87,7 @@ void HardSphereEngine::for_each_center_near(std::uint32_t i, Visit visit) {
 #endif
   };
   const auto scan_cell = [&](std::size_t c, double sx, double sy, double sz) {
-    const CentrePack* packs = &cell_packs_[c * packs_per_cell];
+    const CentrePack* packs = &pack_of(c, 0);
     const std::uint32_t count = cell_count_[c];
     const auto bx = static_cast<float>(sx - xi), by = static_cast<float>(sy - yi), bz = static_cast<float>(sz - zi);
     for (std::uint32_t k = 0; k < count; k += 4) {
@@ -106,7 +105,7 @@ void HardSphereEngine::for_each_center_near(std::uint32_t i, Visit visit) {
   if (cells_per_side_ == 1) {
     // A small box: every centre, by minimum image.
     for (std::uint32_t k = 0; k < cell_count_[0]; ++k) {
-      const CentrePack& p = cell_packs_[k / 4];
+      const CentrePack& p = pack_of(0, k);
       const std::uint32_t lane = k % 4;
       const std::uint32_t j = p.index[lane];
       const double dx = min_image(p.x[lane] - xi), dy = min_image(p.y[lane] - yi), dz = min_image(p.z[lane] - zi);
@@ -152,7 +151,7 @@ void HardSphereEngine::for_each_center_near(std::uint32_t i, Visit visit) {
   }
   // The cells' first packs are loaded together first: the scan's branches would keep
   // them one after another.
-  for (const StencilCell& s : stencil_) __builtin_prefetch(&cell_packs_[s.cell * packs_per_cell]);
+  for (const StencilCell& s : stencil_) __builtin_prefetch(&pack_of(s.cell, 0));
   for (const StencilCell& s : stencil_) scan_cell(s.cell, s.sx, s.sy, s.sz);
 }
 
