@@ -6,6 +6,7 @@
 #include <cassert>
 #include <cmath>
 #include <limits>
+#include <type_traits>
 
 #include "enskog/core/error.hpp"
 #include "enskog/hard/collision_rule.hpp"

@@ -179,7 +179,7 @@ class HardSphereEngine {
   }
   // Scratch of a rebuild: the centres now near, and a mark per particle (epochs, so that
   // nothing is cleared between rebuilds).
-  std::vector<std::uint32_t> arrivals_;
+  std::vector<std::uint32_t> near_now_;
   std::vector<std::uint32_t> mark_;
   std::uint32_t mark_epoch_ = 0;
   bool prefetch_rows_ = false;  // whether a rebuild prefetches the rows it will change (large N)

@@ -6,8 +6,9 @@
 // that a list of up to 28 neighbours is one cache line and the lists take half the
 // memory. Removing a pair finds its mirror by scanning the other row, which is mostly
 // that one line, so no table of mirror positions is kept either. At N = 32000 the lists
-// were the largest part of what the engine touches at random; with 16-bit rows and no
-// mirror table, cachegrind counts half the last-level read misses with a 4 MB cache.
+// were the largest part of what the engine touches at random; with 16-bit rows, no
+// mirror table and rebuilds that keep the persisting pairs, cachegrind counted half the
+// last-level read misses with a 4 MB cache.
 #pragma once
 
 #include <algorithm>

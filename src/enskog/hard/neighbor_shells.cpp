@@ -1,12 +1,12 @@
 // The neighbour shells of the event-driven engine: the cell grid of shell centres, the
-// symmetric neighbour lists with O(1) pair removal, and a particle's list rebuild when
-// it leaves its shell (which touches only the pairs that change) (see hard_sphere_engine.hpp for the scheme).
+// scan for the centres near a particle, and a particle's list rebuild when it leaves its
+// shell, which changes only the pairs that leave or arrive (the lists themselves are in
+// neighbor_lists.hpp; see hard_sphere_engine.hpp for the scheme).
 #include <fmt/format.h>
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <type_traits>
 
 #include "enskog/core/error.hpp"
 #include "enskog/hard/hard_sphere_engine.hpp"
@@ -192,9 +192,9 @@ void HardSphereEngine::refill_list(std::uint32_t i, Lists& lists) {
   }
   mark_epoch_ += 2;
   const std::uint32_t fresh = mark_epoch_, kept = mark_epoch_ + 1;
-  arrivals_.clear();
+  near_now_.clear();
   for_each_center_near(i, [&](std::uint32_t j) {
-    arrivals_.push_back(j);
+    near_now_.push_back(j);
     mark_[j] = fresh;
   });
   // First sort the old entries into kept and leaving, and in a large system start loading
@@ -211,7 +211,7 @@ void HardSphereEngine::refill_list(std::uint32_t i, Lists& lists) {
     }
   }
   if (prefetch_rows_) {
-    for (const std::uint32_t j : arrivals_) {
+    for (const std::uint32_t j : near_now_) {
       if (mark_[j] == fresh) lists.prefetch(j);
     }
   }
@@ -222,7 +222,7 @@ void HardSphereEngine::refill_list(std::uint32_t i, Lists& lists) {
       lists.remove_pair(i, a);  // position a now holds what was the last entry
     }
   }
-  for (const std::uint32_t j : arrivals_) {
+  for (const std::uint32_t j : near_now_) {
     if (mark_[j] == fresh) lists.add_pair(i, j);
   }
 }
