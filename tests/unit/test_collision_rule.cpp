@@ -179,7 +179,7 @@ std::size_t brute_force_next(const std::vector<double>& times) {
 TEST(EventCalendar, NextIsTheBruteForceMinimumOverRandomUpdates) {
   auto rng = make_rng(15, RngStream::driver);
   for (const std::size_t n : {std::size_t{1}, std::size_t{2}, std::size_t{7}, std::size_t{64}, std::size_t{1000}}) {
-    EventCalendar tree(n);
+    EventCalendar<> tree(n);
     std::vector<double> times(n, std::numeric_limits<double>::infinity());
     EXPECT_EQ(tree.next_time(), never);
     for (int k = 0; k < 20000; ++k) {
@@ -199,7 +199,7 @@ TEST(EventCalendar, NextIsTheBruteForceMinimumOverRandomUpdates) {
 
 TEST(EventCalendar, SetAllRebuildsEveryTime) {
   const std::size_t n = 37;
-  EventCalendar tree(n);
+  EventCalendar<> tree(n);
   auto rng = make_rng(16, RngStream::driver);
   for (std::size_t i = 0; i < n; ++i) tree.set(i, uniform01(rng));
   for (int round = 0; round < 50; ++round) {
@@ -220,6 +220,32 @@ TEST(EventCalendar, SetAllRebuildsEveryTime) {
   EXPECT_EQ(tree.time(5), 1.0 + (before - 1.0) * 0.5);
 }
 
+// The payload set with a time is what payload() gives back, through later sets of other
+// particles, a set_all of the times alone (which keeps the payloads) and one with both.
+TEST(EventCalendar, KeepsEachParticlesPayloadWithItsTime) {
+  const std::size_t n = 50;
+  EventCalendar<std::uint64_t> calendar(n);
+  auto rng = make_rng(18, RngStream::driver);
+  std::vector<double> times(n);
+  std::vector<std::uint64_t> payloads(n);
+  for (int k = 0; k < 5000; ++k) {
+    const auto i = static_cast<std::size_t>(rng(static_cast<std::uint32_t>(n)));
+    times[i] = uniform01(rng);
+    payloads[i] = rng();
+    calendar.set(i, times[i], payloads[i]);
+  }
+  for (std::size_t i = 0; i < n; ++i) ASSERT_EQ(calendar.payload(i), payloads[i]);
+  calendar.set_all(n, [&](std::size_t i) { return 2.0 * calendar.time(i); });
+  for (std::size_t i = 0; i < n; ++i) {
+    ASSERT_EQ(calendar.payload(i), payloads[i]);
+    ASSERT_EQ(calendar.time(i), 2.0 * times[i]);
+  }
+  calendar.set_all(
+      n, [&](std::size_t i) { return times[i]; }, [&](std::size_t i) { return payloads[i] + i; });
+  for (std::size_t i = 0; i < n; ++i) ASSERT_EQ(calendar.payload(i), payloads[i] + i);
+  EXPECT_EQ(calendar.next(), brute_force_next(times));
+}
+
 // The engine's use: the earliest event is taken and its particle set again later, with
 // a few other particles' events changed; times span many turns of the ring, the event
 // rate changes a hundredfold (the width must follow), and some times are far ahead (the
@@ -227,7 +253,7 @@ TEST(EventCalendar, SetAllRebuildsEveryTime) {
 TEST(EventCalendar, FollowsAnEngineLikeSequenceOverManyTurnsOfTheRing) {
   auto rng = make_rng(17, RngStream::driver);
   for (const std::size_t n : {std::size_t{3}, std::size_t{500}, std::size_t{5000}}) {
-    EventCalendar calendar(n);
+    EventCalendar<> calendar(n);
     std::vector<double> times(n);
     double now = 0.0;
     double scale = 1.0;

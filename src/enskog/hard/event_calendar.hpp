@@ -8,14 +8,23 @@
 // N particles walks log N scattered nodes (a 4-ary tournament tree took 20 % of the
 // engine's time at N = 32000, measured with perf).
 //
-// Entries are never removed: setting particle i's event again bumps its stamp, and an
-// entry whose stamp is no longer its particle's is dropped when it comes up. The order
-// is by time, then by particle index, so simultaneous events are taken in a fixed order.
-// An entry's bucket is floor((t - origin) * (1 / width)), computed the same way
+// A bucket holds particle indices alone (4 bytes where an entry with its time took 16:
+// the buckets are written once and read once, and at N = 32000 their stream of lines
+// was most of the calendar's time and pushed the particles out of the cache). Entries
+// are never removed: an entry is current while its particle's time is still the one it
+// was filed with (for a bucket: a time in that bucket), and stale ones are dropped when
+// they come up. Two entries that both pass stand for the same event, the particle's
+// pending one, so either may be taken: taking it sets the particle's event again. The
+// order is by time, then by particle index, so simultaneous events are taken in a fixed
+// order. An entry's bucket is floor((t - origin) * (1 / width)), computed the same way
 // everywhere, so that round-off can never put a later time into an earlier bucket. The
 // width follows the event rate: after each turn of the ring it is re-chosen if a bucket
 // held on average more than four times, or less than a quarter of, the entries aimed at
 // (16 to 256, growing with N).
+//
+// Each particle's pending time is stored beside a payload of the caller's (the engine's
+// event: partner and its collision count), so that taking an event reads one line for
+// both.
 #pragma once
 
 #include <algorithm>
@@ -27,14 +36,16 @@
 
 namespace enskog {
 
+struct NoPayload {};
+
+template <class Payload = NoPayload>
 class EventCalendar {
  public:
   explicit EventCalendar(std::size_t n = 0) { reset(n); }
 
   // n particles, every event `never`.
   void reset(std::size_t n) {
-    times_.assign(n, never_time());
-    stamps_.assign(n, 0);
+    slots_.assign(n, Slot{never_time(), Payload{}});
     // Larger systems take larger buckets: fewer of them, so that the tails being appended
     // to stay in cache (measured at N = 500 and 32000 with bench/bench_edmd.cpp).
     per_bucket_ = std::clamp(static_cast<double>(n) / 128.0, 16.0, 256.0);
@@ -44,16 +55,22 @@ class EventCalendar {
     rebuild(1.0);
   }
 
-  void set(std::size_t i, double time) {
-    times_[i] = time;
-    file(Entry{time, static_cast<std::uint32_t>(i), ++stamps_[i]});
+  void set(std::size_t i, double time, const Payload& payload = Payload{}) {
+    slots_[i] = Slot{time, payload};
+    file(Entry{time, static_cast<std::uint32_t>(i)});
   }
 
   // Sets every time at once (after a global change of the events). time_of(i) may read
   // time(i), the old time.
   template <class TimeOf>
   void set_all(std::size_t n, TimeOf time_of) {
-    for (std::size_t i = 0; i < n; ++i) times_[i] = time_of(i);
+    for (std::size_t i = 0; i < n; ++i) slots_[i].time = time_of(i);
+    rebuild(0.0);
+  }
+  // The same with the payloads (a restart).
+  template <class TimeOf, class PayloadOf>
+  void set_all(std::size_t n, TimeOf time_of, PayloadOf payload_of) {
+    for (std::size_t i = 0; i < n; ++i) slots_[i] = Slot{time_of(i), payload_of(i)};
     rebuild(0.0);
   }
 
@@ -75,13 +92,13 @@ class EventCalendar {
     settle();
     return top_.time;
   }
-  [[nodiscard]] double time(std::size_t i) const { return times_[i]; }
+  [[nodiscard]] double time(std::size_t i) const { return slots_[i].time; }
+  [[nodiscard]] const Payload& payload(std::size_t i) const { return slots_[i].payload; }
 
  private:
   struct Entry {
     double time;
     std::uint32_t particle;
-    std::uint32_t stamp;
   };
   static constexpr std::size_t overloaded = 4096;  // heap entries
   static constexpr double never_time() { return std::numeric_limits<double>::infinity(); }
@@ -97,7 +114,8 @@ class EventCalendar {
   struct Later {
     bool operator()(const Entry& a, const Entry& b) const { return earlier(b, a); }
   };
-  [[nodiscard]] bool current(const Entry& e) const { return stamps_[e.particle] == e.stamp; }
+  [[nodiscard]] bool current(const Entry& e) const { return slots_[e.particle].time == e.time; }
+  [[nodiscard]] double bucket_of(double time) const { return std::floor((time - origin_) * per_width_); }
   [[nodiscard]] std::size_t ring() const { return buckets_.size(); }
 
   // Where an entry goes: the heap (its bucket is the current one or earlier: the entries
@@ -105,13 +123,13 @@ class EventCalendar {
   // `never` goes nowhere.
   void file(const Entry& e) {
     if (!(e.time < never_time())) return;
-    const double bucket = std::floor((e.time - origin_) * per_width_);
+    const double bucket = bucket_of(e.time);
     if (bucket <= static_cast<double>(bucket_)) {
       heap_.push_back(e);
       std::push_heap(heap_.begin(), heap_.end(), Later{});
       ++load_;
     } else if (bucket < static_cast<double>(bucket_ + ring())) {
-      buckets_[static_cast<std::size_t>(bucket) & (ring() - 1)].push_back(e);
+      buckets_[static_cast<std::size_t>(bucket) & (ring() - 1)].push_back(e.particle);
       ++pending_;
     } else {
       overflow_.push_back(e);
@@ -141,7 +159,7 @@ class EventCalendar {
       }
       if (pending_ == 0) {
         if (overflow_.empty()) {
-          top_ = Entry{never_time(), 0, 0};
+          top_ = Entry{never_time(), 0};
           return;
         }
         rebuild(width_);  // nothing within the ring: start it at the earliest event
@@ -168,26 +186,30 @@ class EventCalendar {
         if (current(e)) file(e);
       }
     }
-    // The next bucket, sorted once (cheaper than a heap push and pop per entry).
+    // The next bucket, sorted once (cheaper than a heap push and pop per entry): its
+    // particles whose time is still in it.
     auto& b = buckets_[bucket_ & (ring() - 1)];
     pending_ -= b.size();
     load_ += b.size();
     run_.clear();
     run_at_ = 0;
-    for (const Entry& e : b) {
-      if (current(e)) run_.push_back(e);
+    const auto here = static_cast<double>(bucket_);
+    for (const std::uint32_t i : b) {
+      const double time = slots_[i].time;
+      if (bucket_of(time) == here) run_.push_back(Entry{time, i});
     }
     std::sort(run_.begin(), run_.end(), Earlier{});
     b.clear();
   }
 
-  // Files every particle's event afresh from times_, with buckets of the given width (0:
+  // Files every particle's event afresh from its slot, with buckets of the given width (0:
   // estimated from the spread of the times), bucket 0 starting at the earliest event.
   void rebuild(double width) {
     double earliest = never_time();
     double sum = 0.0;
     std::size_t finite = 0;
-    for (const double t : times_) {
+    for (const Slot& slot : slots_) {
+      const double t = slot.time;
       if (t < never_time()) {
         earliest = std::min(earliest, t);
         sum += t;
@@ -210,19 +232,22 @@ class EventCalendar {
     for (auto& b : buckets_) b.clear();
     pending_ = 0;
     load_ = 0;
-    for (std::size_t i = 0; i < times_.size(); ++i) {
-      file(Entry{times_[i], static_cast<std::uint32_t>(i), stamps_[i]});
+    for (std::size_t i = 0; i < slots_.size(); ++i) {
+      file(Entry{slots_[i].time, static_cast<std::uint32_t>(i)});
     }
   }
 
   double per_bucket_ = 16.0;  // the mean entries per bucket aimed at
-  std::vector<double> times_;
-  std::vector<std::uint32_t> stamps_;
-  std::vector<Entry> run_;  // the current bucket's entries, sorted; run_at_ is the next
+  struct Slot {
+    double time;
+    [[no_unique_address]] Payload payload;
+  };
+  std::vector<Slot> slots_;  // each particle's pending time and payload
+  std::vector<Entry> run_;   // the current bucket's entries, sorted; run_at_ is the next
   std::size_t run_at_ = 0;
   std::vector<Entry> heap_;  // entries filed into the current bucket after it was sorted
-  Entry top_{never_time(), 0, 0};
-  std::vector<std::vector<Entry>> buckets_;  // a power of two of them
+  Entry top_{never_time(), 0};
+  std::vector<std::vector<std::uint32_t>> buckets_;  // particle indices; a power of two of them
   std::vector<Entry> overflow_;
   double width_ = 1.0;
   double per_width_ = 1.0;   // 1 / width_: buckets are numbered by this product alone

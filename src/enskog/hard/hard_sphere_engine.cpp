@@ -91,7 +91,6 @@ HardSphereEngine::HardSphereEngine(System& system, const HardEngineSettings& set
     bodies_[i] = Body{p.x[i], p.y[i], p.z[i], now_, p.vx[i], p.vy[i], p.vz[i], 0, 0};
     kinetic_ += 0.5 * system.mass * (p.vx[i] * p.vx[i] + p.vy[i] * p.vy[i] + p.vz[i] * p.vz[i]);
   }
-  events_.assign(n, Event{shell_exit, 0});
   calendar_.reset(n);
   mark_.assign(n, 0);
   prefetch_rows_ = n >= 8192;  // the bodies and list rows then outgrow a 1 MB L2 cache
@@ -227,8 +226,7 @@ void HardSphereEngine::predict_pack(std::uint32_t i, Lists& lists) {
       partner = shell_exit;
     }
   }
-  events_[i] = Event{partner, partner >= 0 ? bodies_[static_cast<std::size_t>(partner)].count : 0U};
-  calendar_.set(i, now_ + time);
+  calendar_.set(i, now_ + time, Event{partner, partner >= 0 ? bodies_[static_cast<std::size_t>(partner)].count : 0U});
 }
 
 void HardSphereEngine::collide_pair(std::uint32_t i, std::uint32_t j) {
@@ -287,7 +285,7 @@ bool HardSphereEngine::advance_to(double t, std::uint64_t collision_limit) {
     }
     now_ = next.time;
     const auto i = static_cast<std::uint32_t>(next.particle);
-    const Event ev = events_[i];
+    const Event ev = calendar_.payload(i);
     prefetch_own_data(i);
     if (ev.partner != shell_exit) prefetch_own_data(static_cast<std::uint32_t>(ev.partner));
     if (ev.partner == shell_exit) {
@@ -401,9 +399,13 @@ void HardSphereEngine::save_state(CheckpointWriter& out) const {
   out.put(now_);
   out.put(t0_);
   out.put(bodies_);
-  out.put(events_);
+  std::vector<Event> events(n_);
   std::vector<double> event_times(n_);
-  for (std::size_t i = 0; i < n_; ++i) event_times[i] = calendar_.time(i);
+  for (std::size_t i = 0; i < n_; ++i) {
+    events[i] = calendar_.payload(i);
+    event_times[i] = calendar_.time(i);
+  }
+  out.put(events);
   out.put(event_times);
   with_lists([&](const auto& lists) { lists.save(out); });
   out.put(centres_);
@@ -427,15 +429,17 @@ void HardSphereEngine::restore_state(CheckpointReader& in) {
   in.get(now_);
   in.get(t0_);
   in.get_sized(bodies_, n_ + 1, "the hard-sphere bodies");
-  in.get_sized(events_, n_, "the pending events");
+  std::vector<Event> events;
+  in.get_sized(events, n_, "the pending events");
   std::vector<double> event_times;
   in.get_sized(event_times, n_, "the event times");
-  for (const Event& e : events_) {
+  for (const Event& e : events) {
     if (e.partner != shell_exit && (e.partner < 0 || static_cast<std::size_t>(e.partner) >= n_)) {
       in.fail("an event partner is out of range");
     }
   }
-  calendar_.set_all(n_, [&](std::size_t i) { return event_times[i]; });
+  calendar_.set_all(
+      n_, [&](std::size_t i) { return event_times[i]; }, [&](std::size_t i) { return events[i]; });
   with_lists([&](auto& lists) { lists.restore(in, n_); });
   in.get_sized(centres_, n_, "the shell centres");
   const std::size_t cells = cell_count_.size();

@@ -156,8 +156,7 @@ class HardSphereEngine {
   template <class T>
   using BigVector = std::vector<T, HugePageAllocator<T>>;
   BigVector<Body> bodies_;
-  std::vector<Event> events_;
-  EventCalendar calendar_;
+  EventCalendar<Event> calendar_;  // each particle's pending event and its time
   // Neighbour lists, with 16-bit entries where N allows (see neighbor_lists.hpp).
   std::variant<NeighborLists<std::uint16_t>, NeighborLists<std::uint32_t>> lists_;
   // Calls f(lists) with the lists at their entry width.
