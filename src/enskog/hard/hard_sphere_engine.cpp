@@ -116,10 +116,10 @@ HardSphereEngine::HardSphereEngine(System& system, const HardEngineSettings& set
   cell_capacity_ = std::max<std::uint32_t>(8, static_cast<std::uint32_t>(2 * n / cells + 7) & ~3U);
   cell_count_.assign(cells, 0);
   cell_packs_.assign(cells * cell_capacity_ / 4, CentrePack{});
-  // Single-precision centres are within L 2^-24 of the true ones; a shift by a box
-  // length adds as much: 8 L 2^-23 more radius covers every error of a distance.
+  // The scan works out centre differences in single precision: the shift rounded (L 2^-24)
+  // and the difference rounded (as much again); 8 L 2^-23 more radius covers every error
+  // of a distance.
   scan_radius2_ = std::pow(std::sqrt(list_radius2_) + 8.0 * length_ * std::ldexp(1.0, -23), 2);
-  slot_.assign(n, 0);
   build_all_lists();
   last_event_time_ = now_;
   collapse_check_time_ = now_;
@@ -412,7 +412,6 @@ void HardSphereEngine::save_state(CheckpointWriter& out) const {
   out.put(cell_capacity_);
   out.put(cell_packs_);
   out.put(cell_count_);
-  out.put(slot_);
   out.put(kinetic_);
   out.put(last_event_time_);
   out.put(sums_);
@@ -447,9 +446,12 @@ void HardSphereEngine::restore_state(CheckpointReader& in) {
   if (cell_capacity_ % 4 != 0) in.fail("the cell room is not a whole number of packs");
   in.get_sized(cell_packs_, cells * cell_capacity_ / 4, "the cell grid");
   in.get_sized(cell_count_, cells, "the cell grid");
-  in.get_sized(slot_, n_, "the cell slots");
   for (const auto c : cell_count_) {
     if (c > cell_capacity_) in.fail("a cell count exceeds the cell room");
+  }
+  for (std::size_t i = 0; i < n_; ++i) {
+    const std::uint32_t cell = bodies_[i].cell;
+    if (cell >= cells || centres_[i].slot >= cell_count_[cell]) in.fail("a particle's cell slot is out of range");
   }
   in.get(kinetic_);
   in.get(last_event_time_);

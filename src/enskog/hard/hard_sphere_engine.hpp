@@ -184,15 +184,22 @@ class HardSphereEngine {
   bool prefetch_rows_ = false;  // whether a rebuild prefetches the rows it will change (large N)
   // Shell centres, and a cell grid over them: cells of at least (d + skin) / reach, a
   // stencil of (2 reach + 1)^3 cells, each cell a contiguous block of its centres, four
-  // to a cache line in single precision (a scan then loads one line per four centres
-  // where four arrays of doubles cost four; the rebuilds waited mostly on those loads
-  // at N = 32000). Single precision chooses list members with a margin (scan_radius2_):
-  // a list may hold a pair a hair beyond d + skin, which cannot collide before one of
-  // the two rebuilds, so the events are the same.
-  struct alignas(32) Centre {  // one line per prediction's shell exit, where three arrays cost three
-    double x, y, z, unused;
+  // to a cache line (a scan then loads one line per four centres where four arrays of
+  // doubles cost four; the rebuilds waited mostly on those loads at N = 32000).
+  // A centre is the particle's position at its rebuild rounded to single precision, and
+  // the shell is the ball of radius skin/2 around that point: the grid and the shell
+  // exits use the same centre, at half the memory of doubles. The scan compares single-
+  // precision distances with a margin (scan_radius2_), so a list may hold a pair a hair
+  // beyond d + skin (which cannot collide before one of the two rebuilds) but never
+  // misses one within it.
+  struct alignas(16) Centre {
+    float x, y, z;
+    std::uint32_t slot;  // where the particle sits in its cell
   };
   std::vector<Centre> centres_;
+  static Centre centre_at(const Body& b) {
+    return Centre{static_cast<float>(b.x), static_cast<float>(b.y), static_cast<float>(b.z), 0};
+  }
   int cells_per_side_ = 1;
   int reach_ = 1;
   double cell_size_ = 0.0;
@@ -207,7 +214,6 @@ class HardSphereEngine {
     return cell_packs_[cell * (cell_capacity_ / 4) + slot / 4];
   }
   std::vector<std::uint32_t> cell_count_;
-  std::vector<std::uint32_t> slot_;  // where particle i sits in its cell
   void grow_cells();
 
   double kinetic_ = 0.0;

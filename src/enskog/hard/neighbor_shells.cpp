@@ -36,16 +36,16 @@ void HardSphereEngine::grow_cells() {
 }
 
 void HardSphereEngine::insert_in_cell(std::uint32_t i) {
-  const Centre& c = centres_[i];
+  Centre& c = centres_[i];
   const std::uint32_t cell = cell_of(c.x, c.y, c.z);
   if (cell_count_[cell] == cell_capacity_) grow_cells();
   bodies_[i].cell = cell;
-  slot_[i] = cell_count_[cell]++;
-  CentrePack& p = pack_of(cell, slot_[i]);
-  const std::uint32_t lane = slot_[i] % 4;
-  p.x[lane] = static_cast<float>(c.x);
-  p.y[lane] = static_cast<float>(c.y);
-  p.z[lane] = static_cast<float>(c.z);
+  const std::uint32_t slot = c.slot = cell_count_[cell]++;
+  CentrePack& p = pack_of(cell, slot);
+  const std::uint32_t lane = slot % 4;
+  p.x[lane] = c.x;
+  p.y[lane] = c.y;
+  p.z[lane] = c.z;
   p.index[lane] = i;
 }
 
@@ -53,13 +53,14 @@ void HardSphereEngine::remove_from_cell(std::uint32_t i) {
   const std::uint32_t cell = bodies_[i].cell;
   const std::uint32_t last = --cell_count_[cell];
   const CentrePack& from = pack_of(cell, last);
-  CentrePack& to = pack_of(cell, slot_[i]);
-  const std::uint32_t a = slot_[i] % 4, b = last % 4;
+  const std::uint32_t slot = centres_[i].slot;
+  CentrePack& to = pack_of(cell, slot);
+  const std::uint32_t a = slot % 4, b = last % 4;
   to.x[a] = from.x[b];
   to.y[a] = from.y[b];
   to.z[a] = from.z[b];
   to.index[a] = from.index[b];
-  slot_[to.index[a]] = slot_[i];
+  centres_[to.index[a]].slot = slot;
 }
 
 // Calls visit(j) for every centre j != i within the list radius of c_i (and a few a hair
@@ -162,14 +163,14 @@ void HardSphereEngine::build_all_lists() {
     b.x -= length_ * std::floor(b.x * inv_length_);
     b.y -= length_ * std::floor(b.y * inv_length_);
     b.z -= length_ * std::floor(b.z * inv_length_);
-    centres_[i] = Centre{b.x, b.y, b.z, 0.0};
+    centres_[i] = centre_at(b);
     insert_in_cell(i);
   }
   // Each pair once (j > i). Overlaps are refused here, where the state enters.
   for (std::uint32_t i = 0; i < n; ++i) {
     for_each_center_near(i, [&](std::uint32_t j) {
       if (j < i) return;
-      const Centre &a = centres_[i], &c = centres_[j];
+      const Body &a = bodies_[i], &c = bodies_[j];
       const double dx = min_image(c.x - a.x), dy = min_image(c.y - a.y), dz = min_image(c.z - a.z);
       const double r2 = dx * dx + dy * dy + dz * dz;
       if (r2 < diameter0_ * diameter0_ * (1.0 - 1e-12)) {
@@ -239,7 +240,7 @@ void HardSphereEngine::rebuild_list(std::uint32_t i) {
     }
   }
   remove_from_cell(i);
-  centres_[i] = Centre{b.x, b.y, b.z, 0.0};
+  centres_[i] = centre_at(b);
   insert_in_cell(i);
   with_lists([&](auto& lists) { refill_list(i, lists); });
   ++rebuilds_;

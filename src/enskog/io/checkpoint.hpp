@@ -26,7 +26,7 @@
 
 namespace enskog {
 
-inline constexpr std::uint32_t checkpoint_format_version = 4;  // 2: the snapshot observer; 3: single-precision cell centres; 4: 16-bit neighbour lists
+inline constexpr std::uint32_t checkpoint_format_version = 5;  // 2: the snapshot observer; 3: single-precision cell centres; 4: 16-bit neighbour lists; 5: single-precision shell centres
 inline constexpr std::size_t checkpoint_header_size = 32;
 
 // FNV-1a, 64 bits.
