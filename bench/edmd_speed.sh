@@ -5,13 +5,15 @@
 # from minute to minute, so each point runs REPEATS times (default 3) and the best rate
 # is reported, beside the target of issue 3 (twice the rate quoted there for the fastest
 # public EDMD code). bench/edmd_vs_smallenburg.sh runs that code beside this one, which
-# is the fairer test on a machine whose speed wanders.
-# usage: [REPEATS=3] [COLLISIONS=5e6] bench/edmd_speed.sh
+# is the fairer test on a machine whose speed wanders. Runs are pinned to one core
+# (PIN_CPU, as there).
+# usage: [REPEATS=3] [COLLISIONS=5e6] [PIN_CPU=k] bench/edmd_speed.sh
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 root=$(cd "$here/.." && pwd)
 bench=${ENSKOG_EDMD_BENCH:-$root/build/release/bench/enskog_edmd_bench}
 [[ -x $bench ]] || { echo "build first: cmake --preset release && cmake --build --preset release" >&2; exit 1; }
+source "$here/pin_cpu.sh"
 repeats=${REPEATS:-3}
 collisions=${COLLISIONS:-5e6}
 # N phi skin target (collisions/s); the skins are the fastest measured at each point
@@ -22,7 +24,7 @@ for point in "${points[@]}"; do
   read -r n phi skin target <<<"$point"
   best=0 line=""
   for ((r = 0; r < repeats; r++)); do
-    out=$("$bench" "$n" "$phi" "$collisions" "$skin")
+    out=$("${pin[@]}" "$bench" "$n" "$phi" "$collisions" "$skin")
     rate=$(awk '{print $6}' <<<"$out")
     if awk -v a="$rate" -v b="$best" 'BEGIN { exit !(a > b) }'; then best=$rate line=$out; fi
   done

@@ -13,8 +13,10 @@
 # particle) are left out, as enskog_edmd_bench leaves them out. The two codes alternate,
 # REPEATS times per point (default 3), because this machine's speed wanders by 10-30 %;
 # the best of each and their ratio are reported, and the median ratio of the pairs.
+# Both codes run on the same core (PIN_CPU, default the first this shell may use; empty:
+# no pinning), since on this VM the two cores differed by up to 1.5x at the same time.
 #
-# usage: SMALLENBURG_EDMD=/path/to/EDMD [REPEATS=3] [COLLISIONS=4e6] bench/edmd_vs_smallenburg.sh
+# usage: SMALLENBURG_EDMD=/path/to/EDMD [REPEATS=3] [COLLISIONS=4e6] [PIN_CPU=k] bench/edmd_vs_smallenburg.sh
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 root=$(cd "$here/.." && pwd)
@@ -27,6 +29,7 @@ twister=$src/Single/mt19937ar.c
 [[ -f $twister ]] || { echo "no mt19937ar.c under $src/Single or $src/Grow" >&2; exit 1; }
 repeats=${REPEATS:-3}
 collisions=${COLLISIONS:-4e6}
+source "$here/pin_cpu.sh"
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 
@@ -60,7 +63,7 @@ build_theirs() {
 run_theirs() {
   local binary=$1 t0 t1 count
   t0=$(date +%s.%N)
-  count=$(cd "$(dirname "$binary")" && ./md | awk '/^FINALCOLLISIONS/ { print $2 }')
+  count=$(cd "$(dirname "$binary")" && "${pin[@]}" ./md | awk '/^FINALCOLLISIONS/ { print $2 }')
   t1=$(date +%s.%N)
   awk -v c="$count" -v a="$t0" -v b="$t1" 'BEGIN { printf "%s %.6f\n", c, b - a }'
 }
@@ -73,7 +76,7 @@ for point in "${points[@]}"; do
   long=$(build_theirs "$n" "$phi" "$t2")
   ours_all=() theirs_all=()
   for ((r = 0; r < repeats; r++)); do
-    ours_all+=("$("$bench" "$n" "$phi" "$collisions" "$skin" | awk '{ print $6 }')")
+    ours_all+=("$("${pin[@]}" "$bench" "$n" "$phi" "$collisions" "$skin" | awk '{ print $6 }')")
     read -r c1 w1 <<<"$(run_theirs "$short")"
     read -r c2 w2 <<<"$(run_theirs "$long")"
     theirs_all+=("$(awk -v c1="$c1" -v c2="$c2" -v w1="$w1" -v w2="$w2" 'BEGIN { printf "%.6g", (c2 - c1) / (w2 - w1) }')")
