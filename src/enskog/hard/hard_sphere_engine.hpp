@@ -20,6 +20,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <span>
 #include <variant>
 #include <vector>
 
@@ -137,13 +138,9 @@ class HardSphereEngine {
   [[nodiscard]] std::uint32_t cell_of(double x, double y, double z) const;
   void insert_in_cell(std::uint32_t i);
   void remove_from_cell(std::uint32_t i);
-  template <class Visit>
-  void for_each_center_near(std::uint32_t i, Visit visit);
-  struct StencilCell {  // a cell of a scan and the shift that brings it next to the centre
-    std::size_t cell;
-    double sx, sy, sz;
-  };
-  std::vector<StencilCell> stencil_;
+  // Every centre j != i within the list radius of c_i (and a few a hair beyond it, see
+  // scan_radius2_), in near_now_; valid until the next call.
+  std::span<const std::uint32_t> centres_near(std::uint32_t i);
   void check_collapse();
 
   System& system_;
@@ -215,6 +212,12 @@ class HardSphereEngine {
   }
   std::vector<std::uint32_t> cell_count_;
   void grow_cells();
+  struct PackScan {  // a pack of a scan, the shift that brings it next to c_i, its used lanes
+    const CentrePack* pack;
+    float bx, by, bz;
+    unsigned lanes;
+  };
+  std::vector<PackScan> scan_;  // scratch of centres_near
 
   double kinetic_ = 0.0;
   double last_event_time_ = 0.0;

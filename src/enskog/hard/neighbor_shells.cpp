@@ -63,59 +63,32 @@ void HardSphereEngine::remove_from_cell(std::uint32_t i) {
   centres_[to.index[a]].slot = slot;
 }
 
-// Calls visit(j) for every centre j != i within the list radius of c_i (and a few a hair
-// beyond it, see scan_radius2_), scanning the stencil of cells around i's cell four
-// centres at a time.
-template <class Visit>
-void HardSphereEngine::for_each_center_near(std::uint32_t i, Visit visit) {
+// The stencil of cells around i's cell is laid out first as a list of packs, each with
+// the shift of its cell and its used lanes, and their first packs start loading; then
+// every pack is compared, four centres at a time, and every lane's index written out,
+// the count moving on by the lanes that hit. A scan cell by cell, with a branch per pack
+// and per hit, mispredicted most of its branches (perf: the scan was 30 % of the engine
+// at N = 500, phi = 0.3).
+std::span<const std::uint32_t> HardSphereEngine::centres_near(std::uint32_t i) {
   const double xi = centres_[i].x, yi = centres_[i].y, zi = centres_[i].z;
-  const auto radius2 = static_cast<float>(scan_radius2_);
-  // The lanes (bits 0-3) of a pack whose centres, shifted by (bx, by, bz), are within the radius.
-  const auto near_lanes = [&](const CentrePack& p, float bx, float by, float bz) {
-#if defined(__SSE2__)
-    const __m128 dx = _mm_add_ps(_mm_load_ps(p.x), _mm_set1_ps(bx));
-    const __m128 dy = _mm_add_ps(_mm_load_ps(p.y), _mm_set1_ps(by));
-    const __m128 dz = _mm_add_ps(_mm_load_ps(p.z), _mm_set1_ps(bz));
-    const __m128 r2 = _mm_add_ps(_mm_add_ps(_mm_mul_ps(dx, dx), _mm_mul_ps(dy, dy)), _mm_mul_ps(dz, dz));
-    return static_cast<unsigned>(_mm_movemask_ps(_mm_cmplt_ps(r2, _mm_set1_ps(radius2))));
-#else
-    unsigned lanes = 0;
-    for (int l = 0; l < 4; ++l) {
-      const float dx = p.x[l] + bx, dy = p.y[l] + by, dz = p.z[l] + bz;
-      if (dx * dx + dy * dy + dz * dz < radius2) lanes |= 1U << l;
-    }
-    return lanes;
-#endif
-  };
-  const auto scan_cell = [&](std::size_t c, double sx, double sy, double sz) {
-    const CentrePack* packs = &pack_of(c, 0);
-    const std::uint32_t count = cell_count_[c];
-    const auto bx = static_cast<float>(sx - xi), by = static_cast<float>(sy - yi), bz = static_cast<float>(sz - zi);
-    for (std::uint32_t k = 0; k < count; k += 4) {
-      const CentrePack& p = packs[k / 4];
-      unsigned hits = near_lanes(p, bx, by, bz);
-      if (count - k < 4U) hits &= (1U << (count - k)) - 1U;
-      while (hits != 0) {
-        const int lane = __builtin_ctz(hits);
-        hits &= hits - 1U;
-        const std::uint32_t j = p.index[lane];
-        if (j != i) visit(j);
-      }
-    }
+  std::size_t found = 0;
+  const auto room = [&](std::size_t lanes) {
+    if (near_now_.size() < lanes) near_now_.resize(2 * lanes);
   };
   if (cells_per_side_ == 1) {
     // A small box: every centre, by minimum image.
+    room(cell_count_[0]);
     for (std::uint32_t k = 0; k < cell_count_[0]; ++k) {
       const CentrePack& p = pack_of(0, k);
       const std::uint32_t lane = k % 4;
       const std::uint32_t j = p.index[lane];
       const double dx = min_image(p.x[lane] - xi), dy = min_image(p.y[lane] - yi), dz = min_image(p.z[lane] - zi);
-      if (j != i && dx * dx + dy * dy + dz * dz < scan_radius2_) visit(j);
+      if (j != i && dx * dx + dy * dy + dz * dz < scan_radius2_) near_now_[found++] = j;
     }
-    return;
+    return {near_now_.data(), found};
   }
   const int m = cells_per_side_;
-  stencil_.clear();
+  scan_.clear();
   const auto cell = static_cast<int>(bodies_[i].cell);
   const int ix = cell / (m * m), iy = (cell / m) % m, iz = cell % m;
   // A neighbouring cell index and the shift that brings its centres next to i.
@@ -146,14 +119,43 @@ void HardSphereEngine::for_each_center_near(std::uint32_t i, Visit visit) {
         const auto side = static_cast<std::size_t>(m);
         const std::size_t c =
             (static_cast<std::size_t>(cx) * side + static_cast<std::size_t>(cy)) * side + static_cast<std::size_t>(cz);
-        stencil_.push_back(StencilCell{c, sx, sy, sz});
+        const CentrePack* packs = &pack_of(c, 0);
+        __builtin_prefetch(packs);
+        const auto bx = static_cast<float>(sx - xi), by = static_cast<float>(sy - yi), bz = static_cast<float>(sz - zi);
+        const std::uint32_t count = cell_count_[c];
+        for (std::uint32_t k = 0; k < count; k += 4) {
+          scan_.push_back(PackScan{packs + k / 4, bx, by, bz, count - k >= 4 ? 0xFU : (1U << (count - k)) - 1U});
+        }
       }
     }
   }
-  // The cells' first packs are loaded together first: the scan's branches would keep
-  // them one after another.
-  for (const StencilCell& s : stencil_) __builtin_prefetch(&pack_of(s.cell, 0));
-  for (const StencilCell& s : stencil_) scan_cell(s.cell, s.sx, s.sy, s.sz);
+  room(4 * scan_.size());
+  std::uint32_t* out = near_now_.data();
+  const auto radius2 = static_cast<float>(scan_radius2_);
+  for (const PackScan& s : scan_) {
+    const CentrePack& p = *s.pack;
+#if defined(__SSE2__)
+    const __m128 dx = _mm_add_ps(_mm_load_ps(p.x), _mm_set1_ps(s.bx));
+    const __m128 dy = _mm_add_ps(_mm_load_ps(p.y), _mm_set1_ps(s.by));
+    const __m128 dz = _mm_add_ps(_mm_load_ps(p.z), _mm_set1_ps(s.bz));
+    const __m128 r2 = _mm_add_ps(_mm_add_ps(_mm_mul_ps(dx, dx), _mm_mul_ps(dy, dy)), _mm_mul_ps(dz, dz));
+    const unsigned hits = static_cast<unsigned>(_mm_movemask_ps(_mm_cmplt_ps(r2, _mm_set1_ps(radius2)))) & s.lanes;
+#else
+    unsigned hits = 0;
+    for (int l = 0; l < 4; ++l) {
+      const float dx = p.x[l] + s.bx, dy = p.y[l] + s.by, dz = p.z[l] + s.bz;
+      if (dx * dx + dy * dy + dz * dz < radius2) hits |= 1U << l;
+    }
+    hits &= s.lanes;
+#endif
+    for (unsigned l = 0; l < 4; ++l) {
+      out[found] = p.index[l];
+      found += (hits >> l) & 1U;
+    }
+  }
+  // i itself is among them (its own centre); take it out, keeping the order.
+  std::uint32_t* end = std::remove(out, out + found, i);
+  return {out, static_cast<std::size_t>(end - out)};
 }
 
 void HardSphereEngine::build_all_lists() {
@@ -168,8 +170,8 @@ void HardSphereEngine::build_all_lists() {
   }
   // Each pair once (j > i). Overlaps are refused here, where the state enters.
   for (std::uint32_t i = 0; i < n; ++i) {
-    for_each_center_near(i, [&](std::uint32_t j) {
-      if (j < i) return;
+    for (const std::uint32_t j : centres_near(i)) {
+      if (j < i) continue;
       const Body &a = bodies_[i], &c = bodies_[j];
       const double dx = min_image(c.x - a.x), dy = min_image(c.y - a.y), dz = min_image(c.z - a.z);
       const double r2 = dx * dx + dy * dy + dz * dz;
@@ -178,7 +180,7 @@ void HardSphereEngine::build_all_lists() {
                                 system_.particles.id[i], system_.particles.id[j], std::sqrt(r2), system_.diameter));
       }
       with_lists([&](auto& lists) { lists.add_pair(i, j); });
-    });
+    }
   }
 }
 
@@ -193,11 +195,8 @@ void HardSphereEngine::refill_list(std::uint32_t i, Lists& lists) {
   }
   mark_epoch_ += 2;
   const std::uint32_t fresh = mark_epoch_, kept = mark_epoch_ + 1;
-  near_now_.clear();
-  for_each_center_near(i, [&](std::uint32_t j) {
-    near_now_.push_back(j);
-    mark_[j] = fresh;
-  });
+  const auto near = centres_near(i);
+  for (const std::uint32_t j : near) mark_[j] = fresh;
   // First sort the old entries into kept and leaving, and in a large system start loading
   // the rows that will change, so that the removals and additions find them in cache
   // instead of waiting for each (+16 % at N = 32000, phi = 0.3; at N = 500 everything is
@@ -212,7 +211,7 @@ void HardSphereEngine::refill_list(std::uint32_t i, Lists& lists) {
     }
   }
   if (prefetch_rows_) {
-    for (const std::uint32_t j : near_now_) {
+    for (const std::uint32_t j : near) {
       if (mark_[j] == fresh) lists.prefetch(j);
     }
   }
@@ -223,7 +222,7 @@ void HardSphereEngine::refill_list(std::uint32_t i, Lists& lists) {
       lists.remove_pair(i, a);  // position a now holds what was the last entry
     }
   }
-  for (const std::uint32_t j : near_now_) {
+  for (const std::uint32_t j : near) {
     if (mark_[j] == fresh) lists.add_pair(i, j);
   }
 }
