@@ -1,5 +1,6 @@
 // The event-driven engine's neighbour lists, at both entry widths: random additions and
-// removals against a set of pairs, with the rows growing on the way; every row stays
+// row replacements (as a rebuild does them) against a set of pairs, with the rows growing
+// on the way; every row stays
 // symmetric and starts a cache line, and a checkpoint round trip gives the same rows.
 #include <gtest/gtest.h>
 
@@ -8,6 +9,7 @@
 #include <random>
 #include <set>
 #include <utility>
+#include <vector>
 
 #include "enskog/core/error.hpp"
 #include "enskog/hard/neighbor_lists.hpp"
@@ -31,7 +33,30 @@ std::set<std::pair<std::uint32_t, std::uint32_t>> pairs_of(const Lists& lists, s
   return found;
 }
 
-TYPED_TEST(NeighborListsTest, AddAndRemoveKeepTheRowsSymmetricThroughGrowth) {
+// Row i replaced by `now`, as a rebuild does it: the leaving and arriving neighbours
+// worked out from the model, which then follows.
+template <class Lists, class Model>
+void replace_row(Lists& lists, Model& model, std::uint32_t i, const std::vector<std::uint32_t>& now) {
+  std::vector<std::uint32_t> leaving, arriving;
+  for (std::uint32_t a = 0; a < lists.count(i); ++a) {
+    const std::uint32_t j = lists.row(i)[a];
+    if (std::find(now.begin(), now.end(), j) == now.end()) leaving.push_back(j);
+  }
+  for (const std::uint32_t j : now) {
+    if (!model.contains({i, j})) arriving.push_back(j);
+  }
+  lists.replace_row(i, now, leaving, arriving);
+  for (const std::uint32_t j : leaving) {
+    model.erase({i, j});
+    model.erase({j, i});
+  }
+  for (const std::uint32_t j : arriving) {
+    model.emplace(i, j);
+    model.emplace(j, i);
+  }
+}
+
+TYPED_TEST(NeighborListsTest, AddAndReplaceKeepTheRowsSymmetricThroughGrowth) {
   constexpr std::uint32_t n = 40;
   constexpr std::uint32_t spare = 4;
   NeighborLists<TypeParam> lists(n, 3, spare);
@@ -43,19 +68,26 @@ TYPED_TEST(NeighborListsTest, AddAndRemoveKeepTheRowsSymmetricThroughGrowth) {
   for (int step = 0; step < 20000; ++step) {
     const std::uint32_t i = particle(random);
     const std::uint32_t j = particle(random);
-    // Add more than remove for the first half, so the rows must grow; then thin them out.
+    // Add more than replace for the first half, so the rows must grow; then the
+    // replacements thin them out (each drops an eighth of a row and adds up to two).
     const bool add = (step < 10000) ? (random() % 4 != 0) : (random() % 4 == 0);
     if (add) {
       if (i == j || model.contains({i, j})) continue;
       lists.add_pair(i, j);
       model.emplace(i, j);
       model.emplace(j, i);
-    } else if (lists.count(i) > 0) {
-      const std::uint32_t a = random() % lists.count(i);
-      const std::uint32_t partner = lists.row(i)[a];
-      lists.remove_pair(i, a);
-      model.erase({i, partner});
-      model.erase({partner, i});
+    } else {
+      std::vector<std::uint32_t> now;
+      for (std::uint32_t a = 0; a < lists.count(i); ++a) {
+        if (random() % 8 != 0) now.push_back(lists.row(i)[a]);
+      }
+      for (int extra = 0; extra < 2; ++extra) {
+        const std::uint32_t k = particle(random);
+        if (k != i && std::find(now.begin(), now.end(), k) == now.end()) now.push_back(k);
+      }
+      replace_row(lists, model, i, now);
+      ASSERT_TRUE(std::equal(now.begin(), now.end(), lists.row(i)));
+      ASSERT_EQ(lists.count(i), now.size());
     }
   }
   EXPECT_GT(lists.capacity(), first_capacity);  // the rows grew
@@ -68,13 +100,32 @@ TYPED_TEST(NeighborListsTest, AddAndRemoveKeepTheRowsSymmetricThroughGrowth) {
   EXPECT_FALSE(model.empty());
 }
 
+// A replacement that makes a full row fuller grows every row and keeps them all.
+TYPED_TEST(NeighborListsTest, ReplacingARowGrowsTheRowsThatFill) {
+  constexpr std::uint32_t n = 3 * NeighborLists<TypeParam>::per_line;
+  NeighborLists<TypeParam> lists(n, 1, 2);
+  const std::uint32_t first_capacity = lists.capacity();
+  std::set<std::pair<std::uint32_t, std::uint32_t>> model;
+  std::vector<std::uint32_t> everyone;
+  for (std::uint32_t j = 1; j < n; ++j) everyone.push_back(j);
+  replace_row(lists, model, 0, everyone);
+  EXPECT_GE(lists.capacity(), n - 1 + 2);
+  EXPECT_GT(lists.capacity(), first_capacity);
+  EXPECT_EQ(pairs_of(lists, n), model);
+}
+
 TYPED_TEST(NeighborListsTest, CheckpointRoundTripGivesTheSameRows) {
   constexpr std::uint32_t n = 12;
   NeighborLists<TypeParam> lists(n, 4, 2);
   for (std::uint32_t i = 0; i < n; ++i) {
     for (std::uint32_t j = i + 1; j < n; j += 3) lists.add_pair(i, j);
   }
-  lists.remove_pair(5, 1);
+  {
+    std::set<std::pair<std::uint32_t, std::uint32_t>> model = pairs_of(lists, n);
+    std::vector<std::uint32_t> now(lists.row(5), lists.row(5) + lists.count(5));
+    now.erase(now.begin() + 1);
+    replace_row(lists, model, 5, now);
+  }
   CheckpointWriter out;
   lists.save(out);
   CheckpointReader in(std::string(out.payload()), "memory");

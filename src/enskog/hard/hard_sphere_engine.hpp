@@ -173,9 +173,10 @@ class HardSphereEngine {
       f(std::get<1>(lists));
     }
   }
-  // Scratch of a rebuild: the centres now near, and a mark per particle (epochs, so that
+  // Scratch of a rebuild: the centres now near, the changes, and a mark per particle (epochs, so that
   // nothing is cleared between rebuilds).
   std::vector<std::uint32_t> near_now_;
+  std::vector<std::uint32_t> leaving_, arriving_;  // the neighbours that leave and arrive
   std::vector<std::uint32_t> mark_;
   std::uint32_t mark_epoch_ = 0;
   bool prefetch_rows_ = false;  // whether a rebuild prefetches the rows it will change (large N)

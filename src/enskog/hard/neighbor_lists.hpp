@@ -14,6 +14,7 @@
 #include <algorithm>
 #include <cstddef>
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include "enskog/core/error.hpp"
@@ -52,16 +53,23 @@ class NeighborLists {
     row(j)[counts_[j]++] = static_cast<Index>(i);
   }
 
-  // Removes the pair at position a of i's row and its mirror in j's row; the last entry
-  // of each row fills its hole.
-  void remove_pair(std::uint32_t i, std::uint32_t a) {
-    Index* row_i = row(i);
-    const std::uint32_t j = row_i[a];
-    Index* row_j = row(j);
-    const std::uint32_t last_j = --counts_[j];
-    // i is in j's row; if not before last_j, it is at last_j and moves onto itself.
-    *std::find(row_j, row_j + last_j, static_cast<Index>(i)) = row_j[last_j];
-    row_i[a] = row_i[--counts_[i]];
+  // Row i becomes `now`: i leaves the rows of `leaving` (in the old row, not in `now`)
+  // and joins those of `arriving` (in `now`, not in the old row). The other rows keep
+  // their order but for the holes of leaving entries, which their last entries fill.
+  void replace_row(std::uint32_t i, std::span<const std::uint32_t> now, std::span<const std::uint32_t> leaving,
+                   std::span<const std::uint32_t> arriving) {
+    for (const std::uint32_t j : leaving) {
+      Index* row_j = row(j);
+      const std::uint32_t last_j = --counts_[j];
+      // i is in j's row; if not before last_j, it is at last_j and moves onto itself.
+      *std::find(row_j, row_j + last_j, static_cast<Index>(i)) = row_j[last_j];
+    }
+    auto fullest = static_cast<std::uint32_t>(now.size());
+    for (const std::uint32_t j : arriving) fullest = std::max(fullest, counts_[j] + 1);
+    while (fullest + spare_ > capacity_) grow();
+    for (const std::uint32_t j : arriving) row(j)[counts_[j]++] = static_cast<Index>(i);
+    std::transform(now.begin(), now.end(), row(i), [](std::uint32_t j) { return static_cast<Index>(j); });
+    counts_[i] = static_cast<std::uint32_t>(now.size());
   }
 
   void save(CheckpointWriter& out) const {

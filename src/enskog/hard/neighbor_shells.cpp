@@ -184,9 +184,11 @@ void HardSphereEngine::build_all_lists() {
   }
 }
 
-// Most pairs persist (the particle moved only skin/2), and those stay where they are:
-// only the lists of the neighbours that leave or arrive are touched. The new neighbours
-// are marked first.
+// Most pairs persist (the particle moved only skin/2): only the rows of the neighbours
+// that leave or arrive are touched, and i's row is written afresh. The centres now near
+// are marked first; then the old row's entries and the near ones are sorted into leaving
+// and arriving without branches (each written out, the count moving on by whether it
+// belongs), since which way a pair goes cannot be predicted.
 template <class Lists>
 void HardSphereEngine::refill_list(std::uint32_t i, Lists& lists) {
   if (mark_epoch_ >= std::numeric_limits<std::uint32_t>::max() - 2) {
@@ -197,34 +199,29 @@ void HardSphereEngine::refill_list(std::uint32_t i, Lists& lists) {
   const std::uint32_t fresh = mark_epoch_, kept = mark_epoch_ + 1;
   const auto near = centres_near(i);
   for (const std::uint32_t j : near) mark_[j] = fresh;
-  // First sort the old entries into kept and leaving, and in a large system start loading
-  // the rows that will change, so that the removals and additions find them in cache
-  // instead of waiting for each (+16 % at N = 32000, phi = 0.3; at N = 500 everything is
-  // in cache already and the prefetches only cost).
   const auto* row = lists.row(i);
-  for (std::uint32_t a = 0; a < lists.count(i); ++a) {
+  const std::uint32_t old_count = lists.count(i);
+  if (leaving_.size() < old_count) leaving_.resize(2 * old_count);
+  if (arriving_.size() < near.size()) arriving_.resize(2 * near.size());
+  std::size_t leaving = 0, arriving = 0;
+  for (std::uint32_t a = 0; a < old_count; ++a) {
     const std::uint32_t j = row[a];
-    if (mark_[j] == fresh) {
-      mark_[j] = kept;
-    } else if (prefetch_rows_) {
-      lists.prefetch(j);
-    }
-  }
-  if (prefetch_rows_) {
-    for (const std::uint32_t j : near) {
-      if (mark_[j] == fresh) lists.prefetch(j);
-    }
-  }
-  for (std::uint32_t a = 0; a < lists.count(i);) {
-    if (mark_[row[a]] == kept) {
-      ++a;
-    } else {
-      lists.remove_pair(i, a);  // position a now holds what was the last entry
-    }
+    mark_[j] += static_cast<std::uint32_t>(mark_[j] == fresh);  // fresh -> kept
+    leaving_[leaving] = j;
+    leaving += static_cast<std::size_t>(mark_[j] != kept);
   }
   for (const std::uint32_t j : near) {
-    if (mark_[j] == fresh) lists.add_pair(i, j);
+    arriving_[arriving] = j;
+    arriving += static_cast<std::size_t>(mark_[j] == fresh);
   }
+  // In a large system the rows that change are loaded together first, so that the
+  // updates find them in cache instead of waiting for each (+16 % at N = 32000, phi = 0.3;
+  // at N = 500 everything is in cache already and the prefetches only cost).
+  if (prefetch_rows_) {
+    for (std::size_t k = 0; k < leaving; ++k) lists.prefetch(leaving_[k]);
+    for (std::size_t k = 0; k < arriving; ++k) lists.prefetch(arriving_[k]);
+  }
+  lists.replace_row(i, near, {leaving_.data(), leaving}, {arriving_.data(), arriving});
 }
 
 void HardSphereEngine::rebuild_list(std::uint32_t i) {
