@@ -24,7 +24,7 @@ for point in "${points[@]}"; do
   read -r n phi skin target <<<"$point"
   best=0 line=""
   for ((r = 0; r < repeats; r++)); do
-    out=$("${pin[@]}" "$bench" "$n" "$phi" "$collisions" "$skin")
+    out=$(${pin[@]+"${pin[@]}"} "$bench" "$n" "$phi" "$collisions" "$skin")
     rate=$(awk '{print $6}' <<<"$out")
     if awk -v a="$rate" -v b="$best" 'BEGIN { exit !(a > b) }'; then best=$rate line=$out; fi
   done

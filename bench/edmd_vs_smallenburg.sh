@@ -63,7 +63,7 @@ build_theirs() {
 run_theirs() {
   local binary=$1 t0 t1 count
   t0=$(date +%s.%N)
-  count=$(cd "$(dirname "$binary")" && "${pin[@]}" ./md | awk '/^FINALCOLLISIONS/ { print $2 }')
+  count=$(cd "$(dirname "$binary")" && ${pin[@]+"${pin[@]}"} ./md | awk '/^FINALCOLLISIONS/ { print $2 }')
   t1=$(date +%s.%N)
   awk -v c="$count" -v a="$t0" -v b="$t1" 'BEGIN { printf "%s %.6f\n", c, b - a }'
 }
@@ -76,7 +76,7 @@ for point in "${points[@]}"; do
   long=$(build_theirs "$n" "$phi" "$t2")
   ours_all=() theirs_all=()
   for ((r = 0; r < repeats; r++)); do
-    ours_all+=("$("${pin[@]}" "$bench" "$n" "$phi" "$collisions" "$skin" | awk '{ print $6 }')")
+    ours_all+=("$(${pin[@]+"${pin[@]}"} "$bench" "$n" "$phi" "$collisions" "$skin" | awk '{ print $6 }')")
     read -r c1 w1 <<<"$(run_theirs "$short")"
     read -r c2 w2 <<<"$(run_theirs "$long")"
     theirs_all+=("$(awk -v c1="$c1" -v c2="$c2" -v w1="$w1" -v w2="$w2" 'BEGIN { printf "%.6g", (c2 - c1) / (w2 - w1) }')")

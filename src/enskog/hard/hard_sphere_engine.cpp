@@ -116,9 +116,9 @@ HardSphereEngine::HardSphereEngine(System& system, const HardEngineSettings& set
   cell_capacity_ = std::max<std::uint32_t>(8, static_cast<std::uint32_t>(2 * n / cells + 7) & ~3U);
   cell_count_.assign(cells, 0);
   cell_packs_.assign(cells * cell_capacity_ / 4, CentrePack{});
-  // The scan works out centre differences in single precision: the shift rounded (L 2^-24)
-  // and the difference rounded (as much again); 8 L 2^-23 more radius covers every error
-  // of a distance.
+  // The scan works out centre differences in single precision: the shifted difference
+  // (up to 1.5 L) rounded, the sum with a centre rounded, and r^2 and the radius rounded;
+  // each is at most L 2^-23 in distance, and 8 L 2^-23 more radius covers them all.
   scan_radius2_ = std::pow(std::sqrt(list_radius2_) + 8.0 * length_ * std::ldexp(1.0, -23), 2);
   build_all_lists();
   last_event_time_ = now_;
@@ -446,12 +446,19 @@ void HardSphereEngine::restore_state(CheckpointReader& in) {
   if (cell_capacity_ % 4 != 0) in.fail("the cell room is not a whole number of packs");
   in.get_sized(cell_packs_, cells * cell_capacity_ / 4, "the cell grid");
   in.get_sized(cell_count_, cells, "the cell grid");
+  std::size_t filed = 0;
   for (const auto c : cell_count_) {
     if (c > cell_capacity_) in.fail("a cell count exceeds the cell room");
+    filed += c;
   }
-  for (std::size_t i = 0; i < n_; ++i) {
-    const std::uint32_t cell = bodies_[i].cell;
-    if (cell >= cells || centres_[i].slot >= cell_count_[cell]) in.fail("a particle's cell slot is out of range");
+  // Every particle in the slot it names, and no other slot in use: the grid then holds
+  // each particle once and nothing else.
+  if (filed != n_) in.fail("the cell grid does not hold every particle once");
+  for (std::uint32_t i = 0; i < n_; ++i) {
+    const std::uint32_t cell = bodies_[i].cell, slot = centres_[i].slot;
+    if (cell >= cells || slot >= cell_count_[cell] || pack_of(cell, slot).index[slot % 4] != i) {
+      in.fail("a particle's cell slot does not hold it");
+    }
   }
   in.get(kinetic_);
   in.get(last_event_time_);

@@ -4,10 +4,10 @@
 // neighbour lists) so that a prediction scans only the few spheres a particle can reach.
 //
 // Each particle i keeps the neighbours whose shell centres lie within d + skin of its
-// own centre c_i (its position at its last list build); it must rebuild its list when
-// it has moved skin/2 from c_i, which is one of its events. Positions are advanced
-// lazily: a particle's state is (r, v, t) and it is moved only when it takes part in an
-// event ("delayed states"). advance_to(t) leaves every particle at time t and copies the
+// own centre c_i (its position at its last list build, rounded to single precision); it
+// must rebuild its list when it has moved skin/2 from c_i, which is one of its events.
+// Positions are advanced lazily: a particle's state is (r, v, t) and it is moved only
+// when it takes part in an event ("delayed states"). advance_to(t) leaves every particle at time t and copies the
 // state into the System, which the observers and drivers read and write.
 //
 // The neighbour-shell machinery (cells, lists, rebuilds) is in neighbor_shells.cpp.

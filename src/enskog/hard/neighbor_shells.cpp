@@ -97,23 +97,24 @@ std::span<const std::uint32_t> HardSphereEngine::centres_near(std::uint32_t i) {
     return c < 0 ? c + m : (c >= m ? c - m : c);
   };
   // Squared distance from c_i to the slab of cells at offset o along one axis (0 for
-  // its own slab): stencil cells farther than the list radius are skipped.
+  // its own slab): stencil cells beyond the scan radius are skipped (the scan radius, not
+  // the list radius, so that a round-off between cell_of and these edges loses no pair).
   const auto gap2 = [&](double u, int c, int o) {
     const double g = o < 0 ? u - c * cell_size_ : (o > 0 ? (c + 1) * cell_size_ - u : 0.0);
     return o == 0 ? 0.0 : g * g;
   };
   for (int ox = -reach_; ox <= reach_; ++ox) {
     const double gx = gap2(xi, ix, ox);
-    if (gx >= list_radius2_) continue;
+    if (gx >= scan_radius2_) continue;
     double sx = 0.0;
     const int cx = wrap(ix + ox, sx);
     for (int oy = -reach_; oy <= reach_; ++oy) {
       const double gxy = gx + gap2(yi, iy, oy);
-      if (gxy >= list_radius2_) continue;
+      if (gxy >= scan_radius2_) continue;
       double sy = 0.0;
       const int cy = wrap(iy + oy, sy);
       for (int oz = -reach_; oz <= reach_; ++oz) {
-        if (gxy + gap2(zi, iz, oz) >= list_radius2_) continue;
+        if (gxy + gap2(zi, iz, oz) >= scan_radius2_) continue;
         double sz = 0.0;
         const int cz = wrap(iz + oz, sz);
         const auto side = static_cast<std::size_t>(m);
