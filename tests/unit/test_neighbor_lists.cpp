@@ -149,5 +149,34 @@ TYPED_TEST(NeighborListsTest, RestoreRefusesListsOfAnotherSize) {
   EXPECT_THROW(smaller.restore(in, 4), Error);  // 4 counts expected, 6 stored
 }
 
+// Rows written as save() writes them, with j in i's row but not i in j's: refused.
+TYPED_TEST(NeighborListsTest, RestoreRefusesAsymmetricLists) {
+  constexpr std::uint32_t n = 3;
+  const NeighborLists<TypeParam> shape(n, 4, 2);
+  const std::uint32_t capacity = shape.capacity();
+  const auto written = [&](bool symmetric) {
+    std::vector<TypeParam> entries(n * capacity, 0);
+    entries[0 * capacity] = 1;                 // 0 -> 1
+    entries[1 * capacity] = 0;                 // 1 -> 0
+    entries[1 * capacity + 1] = 2;             // 1 -> 2
+    if (symmetric) entries[2 * capacity] = 1;  // 2 -> 1
+    const std::vector<std::uint32_t> counts{1, 2, symmetric ? 1U : 0U};
+    CheckpointWriter out;
+    out.put(capacity);
+    out.put(counts);
+    out.put(entries);
+    return std::string(out.payload());
+  };
+  {
+    CheckpointReader in(written(true), "memory");
+    NeighborLists<TypeParam> lists(n, 4, 2);
+    EXPECT_NO_THROW(lists.restore(in, n));
+    EXPECT_EQ(lists.count(1), 2U);
+  }
+  CheckpointReader in(written(false), "memory");
+  NeighborLists<TypeParam> lists(n, 4, 2);
+  EXPECT_THROW(lists.restore(in, n), Error);
+}
+
 }  // namespace
 }  // namespace enskog

@@ -91,6 +91,16 @@ class NeighborLists {
     for (const Index e : entries_) {
       if (e > size) in.fail("a neighbour is out of range");
     }
+    // Symmetric, as every update assumes (a removal looks for i in j's row).
+    for (std::uint32_t i = 0; i < size; ++i) {
+      for (std::uint32_t a = 0; a < counts_[i]; ++a) {
+        const std::uint32_t j = row(i)[a];
+        if (j == i || j >= size ||
+            std::find(row(j), row(j) + counts_[j], static_cast<Index>(i)) == row(j) + counts_[j]) {
+          in.fail("the neighbour lists are not symmetric");
+        }
+      }
+    }
   }
 
  private:
