@@ -181,7 +181,7 @@ TEST(EventCalendar, NextIsTheBruteForceMinimumOverRandomUpdates) {
   for (const std::size_t n : {std::size_t{1}, std::size_t{2}, std::size_t{7}, std::size_t{64}, std::size_t{1000}}) {
     EventCalendar<> tree(n);
     std::vector<double> times(n, std::numeric_limits<double>::infinity());
-    EXPECT_EQ(tree.next_time(), never);
+    EXPECT_EQ(tree.upcoming().time, never);
     for (int k = 0; k < 20000; ++k) {
       const auto i = static_cast<std::size_t>(rng(static_cast<std::uint32_t>(n)));
       // Coarse times make ties frequent; some events are `never`.
@@ -190,8 +190,8 @@ TEST(EventCalendar, NextIsTheBruteForceMinimumOverRandomUpdates) {
       tree.set(i, t);
       times[i] = t;
       const std::size_t expected = brute_force_next(times);
-      ASSERT_EQ(tree.next(), expected) << "n = " << n << ", update " << k;
-      ASSERT_EQ(tree.next_time(), times[expected]);
+      ASSERT_EQ(tree.upcoming().particle, expected) << "n = " << n << ", update " << k;
+      ASSERT_EQ(tree.upcoming().time, times[expected]);
       ASSERT_EQ(tree.time(i), t);
     }
   }
@@ -206,13 +206,13 @@ TEST(EventCalendar, SetAllRebuildsEveryTime) {
     std::vector<double> times(n);
     for (auto& t : times) t = std::floor(10.0 * uniform01(rng));
     tree.set_all(n, [&](std::size_t i) { return times[i]; });
-    EXPECT_EQ(tree.next(), brute_force_next(times));
-    EXPECT_EQ(tree.next_time(), times[brute_force_next(times)]);
+    EXPECT_EQ(tree.upcoming().particle, brute_force_next(times));
+    EXPECT_EQ(tree.upcoming().time, times[brute_force_next(times)]);
     for (std::size_t i = 0; i < n; ++i) ASSERT_EQ(tree.time(i), times[i]);
     // Single updates after set_all still see every leaf.
-    tree.set(tree.next(), never);
+    tree.set(tree.upcoming().particle, never);
     times[brute_force_next(times)] = never;
-    EXPECT_EQ(tree.next(), brute_force_next(times));
+    EXPECT_EQ(tree.upcoming().particle, brute_force_next(times));
   }
   // set_all may read the old times: the scaling the engine does (1 + (t - 1) / 2).
   const double before = tree.time(5);
@@ -243,7 +243,7 @@ TEST(EventCalendar, KeepsEachParticlesPayloadWithItsTime) {
   calendar.set_all(
       n, [&](std::size_t i) { return times[i]; }, [&](std::size_t i) { return payloads[i] + i; });
   for (std::size_t i = 0; i < n; ++i) ASSERT_EQ(calendar.payload(i), payloads[i] + i);
-  EXPECT_EQ(calendar.next(), brute_force_next(times));
+  EXPECT_EQ(calendar.upcoming().particle, brute_force_next(times));
 }
 
 // The engine's use: the earliest event is taken and its particle set again later, with
@@ -265,8 +265,8 @@ TEST(EventCalendar, FollowsAnEngineLikeSequenceOverManyTurnsOfTheRing) {
     for (int k = 0; k < 200000; ++k) {
       if (k == 100000) scale = 0.01;
       const std::size_t expected = brute_force_next(times);
-      ASSERT_EQ(calendar.next(), expected) << "n = " << n << ", event " << k;
-      ASSERT_EQ(calendar.next_time(), times[expected]);
+      ASSERT_EQ(calendar.upcoming().particle, expected) << "n = " << n << ", event " << k;
+      ASSERT_EQ(calendar.upcoming().time, times[expected]);
       now = times[expected];
       calendar.set(expected, times[expected] = draw());
       const auto other = static_cast<std::size_t>(rng(static_cast<std::uint32_t>(n)));

@@ -83,15 +83,6 @@ class EventCalendar {
     settle();
     return {top_.time, top_.particle};
   }
-  // Its particle and time alone.
-  [[nodiscard]] std::size_t next() {
-    settle();
-    return top_.particle;
-  }
-  [[nodiscard]] double next_time() {
-    settle();
-    return top_.time;
-  }
   [[nodiscard]] double time(std::size_t i) const { return slots_[i].time; }
   [[nodiscard]] const Payload& payload(std::size_t i) const { return slots_[i].payload; }
 

@@ -7,8 +7,9 @@
 // own centre c_i (its position at its last list build, rounded to single precision); it
 // must rebuild its list when it has moved skin/2 from c_i, which is one of its events.
 // Positions are advanced lazily: a particle's state is (r, v, t) and it is moved only
-// when it takes part in an event ("delayed states"). advance_to(t) leaves every particle at time t and copies the
-// state into the System, which the observers and drivers read and write.
+// when it takes part in an event ("delayed states"). advance_to(t) leaves every particle
+// at time t and copies the state into the System, which the observers and drivers read
+// and write.
 //
 // The neighbour-shell machinery (cells, lists, rebuilds) is in neighbor_shells.cpp.
 //
@@ -173,8 +174,8 @@ class HardSphereEngine {
       f(std::get<1>(lists));
     }
   }
-  // Scratch of a rebuild: the centres now near, the changes, and a mark per particle (epochs, so that
-  // nothing is cleared between rebuilds).
+  // Scratch of a rebuild: the centres now near, the changes, and a mark per particle
+  // (epochs, so that nothing is cleared between rebuilds).
   std::vector<std::uint32_t> near_now_;
   std::vector<std::uint32_t> leaving_, arriving_;  // the neighbours that leave and arrive
   std::vector<std::uint32_t> mark_;
