@@ -3,7 +3,7 @@
 // solid). usage: enskog_edmd_bench N PHI [COLLISIONS] [SKIN] [CELL_REACH]
 // Prints: N phi skin collisions seconds collisions_per_second neighbours
 //         list_rebuilds_per_collision stale_events_per_collision
-// bench/edmd_speed.sh runs the points of issue 3 with it.
+// bench/edmd_speed.sh runs the four benchmark points with it.
 #include <fmt/format.h>
 
 #include <chrono>

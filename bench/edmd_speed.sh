@@ -1,10 +1,10 @@
 #!/usr/bin/env bash
-# Collisions per second of the hard-sphere engine on one core, at the four points of
-# issue 3: N = 500 and 32000, phi = 0.3 and 0.45, elastic spheres from an FCC start,
+# Collisions per second of the hard-sphere engine on one core, at the four benchmark
+# points: N = 500 and 32000, phi = 0.3 and 0.45, elastic spheres from an FCC start,
 # timed after melting (bench/bench_edmd.cpp). This machine's speed wanders by 10-30 %
 # from minute to minute, so each point runs REPEATS times (default 3) and the best rate
-# is reported, beside the target of issue 3 (twice the rate quoted there for the fastest
-# public EDMD code). bench/edmd_vs_smallenburg.sh runs that code beside this one, which
+# is reported, beside the target (twice the rate once measured for the fastest public
+# EDMD code). bench/edmd_vs_smallenburg.sh runs that code beside this one, which
 # is the fairer test on a machine whose speed wanders. Runs are pinned to one core
 # (PIN_CPU, as there).
 # usage: [REPEATS=3] [COLLISIONS=5e6] [PIN_CPU=k] bench/edmd_speed.sh

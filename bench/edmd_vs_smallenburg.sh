@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The hard-sphere engine side by side with Smallenburg's single-event neighbour-list
 # EDMD (the fastest public EDMD code we know; github.com/FSmallenburg/EDMD, folder
-# Single/), on the same machine in the same run, at the four points of issue 3:
+# Single/), on the same machine in the same run, at the four benchmark points:
 # N = 500 and 32000, phi = 0.3 and 0.45, elastic spheres from an FCC start.
 #
 # That code is not part of enskog: clone it yourself and point SMALLENBURG_EDMD at the

@@ -20,11 +20,11 @@
 #include "enskog/app/run_checkpoint.hpp"
 #include "enskog/app/run_observers.hpp"
 #include "enskog/app/run_simulation.hpp"
+#include "enskog/config/run_config.hpp"
 #include "enskog/core/error.hpp"
 #include "enskog/core/version.hpp"
 #include "enskog/drive/registry.hpp"
-#include "enskog/io/checkpoint.hpp"
-#include "enskog/io/run_config.hpp"
+#include "enskog/serial/checkpoint.hpp"
 #include "enskog/sweep/sweep_spec.hpp"
 
 namespace enskog::fuzz {

@@ -7,7 +7,7 @@
 #include <variant>
 
 #include "enskog/core/error.hpp"
-#include "enskog/io/csv_table.hpp"
+#include "enskog/serial/csv_table.hpp"
 
 namespace enskog::python {
 

@@ -14,8 +14,8 @@
 #include "convert.hpp"
 #include "enskog/app/interrupt.hpp"
 #include "enskog/app/run_simulation.hpp"
+#include "enskog/config/run_config.hpp"
 #include "enskog/core/error.hpp"
-#include "enskog/io/run_config.hpp"
 
 namespace enskog::python {
 
@@ -171,7 +171,7 @@ std::string config_repr(const RunConfig& c) {
 void bind_run(py::module_& m) {
   py::class_<RunConfig>(m, "Config", R"doc(
 A validated run configuration: every key known, of the right type and in range, with
-the defaults filled in (those of `enskog run`, listed in README.md). Build one with
+the defaults filled in (those of `enskog run`, listed in docs/config.md). Build one with
 Config.from_dict({"system": {"phi": 0.3}, ...}), Config.load(path) or
 Config.from_toml(text); Config() is all defaults. Bad input raises enskog.Error naming
 the key and what is allowed.)doc")

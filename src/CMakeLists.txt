@@ -1,4 +1,7 @@
+# The core library: every module of enskog/ but the studies of reproduce/, which are a
+# library of their own on top (ARCHITECTURE.md, Layers).
 file(GLOB_RECURSE ENSKOG_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/enskog/*.cpp)
+list(FILTER ENSKOG_SOURCES EXCLUDE REGEX "/enskog/reproduce/")
 add_library(enskog_lib STATIC ${ENSKOG_SOURCES})
 # Installed as libenskog.a and exported as enskog::enskog (cmake/enskogConfig.cmake.in).
 set_target_properties(enskog_lib PROPERTIES OUTPUT_NAME enskog EXPORT_NAME enskog)
@@ -17,7 +20,16 @@ if(ENSKOG_BUILD_PYTHON)
   target_compile_options(enskog_lib PRIVATE $<$<CXX_COMPILER_ID:GNU>:-fno-semantic-interposition>)
 endif()
 
-install(TARGETS enskog_lib EXPORT enskogTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+# The reproduced papers' studies (enskog reproduce): above the core, which never
+# includes them. Installed as libenskog_reproduce.a, exported as enskog::reproduce.
+file(GLOB ENSKOG_REPRODUCE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/enskog/reproduce/*.cpp)
+add_library(enskog_reproduce STATIC ${ENSKOG_REPRODUCE_SOURCES})
+set_target_properties(enskog_reproduce PROPERTIES EXPORT_NAME reproduce)
+add_library(enskog::reproduce ALIAS enskog_reproduce)
+target_link_libraries(enskog_reproduce PUBLIC enskog_lib)
+target_compile_options(enskog_reproduce PRIVATE -Wall -Wextra -Wpedantic -fno-math-errno)
+
+install(TARGETS enskog_lib enskog_reproduce EXPORT enskogTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/enskog DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING
         PATTERN "*.hpp")
 install(FILES ${CMAKE_BINARY_DIR}/generated/enskog/core/version.hpp

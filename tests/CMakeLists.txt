@@ -5,7 +5,7 @@ include(GoogleTest)
 function(enskog_test_suite name label)
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${label}/*.cpp)
   add_executable(${name} ${sources})
-  target_link_libraries(${name} PRIVATE enskog_lib GTest::gtest_main)
+  target_link_libraries(${name} PRIVATE enskog_reproduce enskog_lib GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE ENSKOG_REFERENCE_DIR="${CMAKE_SOURCE_DIR}/reference"
                                              ENSKOG_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
                                              ENSKOG_BINARY="$<TARGET_FILE:enskog>"
@@ -20,15 +20,17 @@ if(ENSKOG_MPI AND NOT CMAKE_EXE_LINKER_FLAGS MATCHES "sanitize")
   target_compile_definitions(enskog_unit_tests PRIVATE ENSKOG_MPIEXEC="${MPIEXEC_EXECUTABLE}")
 endif()
 enskog_test_suite(enskog_physics_tests physics)
-# Validation: the quick reproduction of the paper, run once as a fixture (about 10 minutes
-# on 2 cores, alone: RUN_SERIAL), then tests that read its output.
+# Validation: the quick reproduction of the paper, run once as a fixture (alone:
+# RUN_SERIAL), then tests that read its output. Its time depends on the CPU
+# (docs/performance.md): the timeout leaves room for one 2.5 times slower than the
+# slowest seen (1400 s on a 2-vCPU Intel Xeon at 2.0 GHz).
 set(ENSKOG_VALIDATION_DIR ${CMAKE_BINARY_DIR}/validation)
 add_test(NAME validation.reproduce_ye2005_quick
          COMMAND sh -c "rm -rf '${ENSKOG_VALIDATION_DIR}/ye2005-quick' && mkdir -p '${ENSKOG_VALIDATION_DIR}' && \
 '$<TARGET_FILE:enskog>' reproduce ye2005 --quick --quiet --out '${ENSKOG_VALIDATION_DIR}/ye2005-quick' \
 > '${ENSKOG_VALIDATION_DIR}/log.txt' 2>&1")
 set_tests_properties(validation.reproduce_ye2005_quick PROPERTIES LABELS validation FIXTURES_SETUP ye2005_quick
-                                                                  TIMEOUT 1800 RUN_SERIAL TRUE)
+                                                                  TIMEOUT 3600 RUN_SERIAL TRUE)
 enskog_test_suite(enskog_validation_tests validation FIXTURES_REQUIRED ye2005_quick)
 add_dependencies(enskog_validation_tests enskog)
 add_dependencies(enskog_unit_tests enskog)
@@ -41,9 +43,16 @@ if(NOT CMAKE_EXE_LINKER_FLAGS MATCHES "sanitize")
                    ${CMAKE_BINARY_DIR}/install-check)
   set_tests_properties(install.find_package_consumer PROPERTIES LABELS unit TIMEOUT 300)
 endif()
-# README.md's command reference is what the program's --help prints.
-add_test(NAME readme.help_matches COMMAND ${CMAKE_SOURCE_DIR}/scripts/readme-help --check $<TARGET_FILE:enskog>)
-set_tests_properties(readme.help_matches PROPERTIES LABELS unit)
+# Every include of src/enskog/ goes down the layers ARCHITECTURE.md states, with no cycle;
+# and the check itself fails on a tree with an include that goes up.
+add_test(NAME layers.includes_go_down COMMAND ${Python_EXECUTABLE} ${CMAKE_SOURCE_DIR}/scripts/check-layers
+                                              ${CMAKE_SOURCE_DIR})
+add_test(NAME layers.check_fails_on_an_upward_include
+         COMMAND ${CMAKE_SOURCE_DIR}/tests/unit/check_layers_fails.sh ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/layers-check)
+set_tests_properties(layers.includes_go_down layers.check_fails_on_an_upward_include PROPERTIES LABELS unit)
+# docs/cli.md's command reference is what the program's --help prints.
+add_test(NAME docs.cli_matches_help COMMAND ${CMAKE_SOURCE_DIR}/scripts/cli-help --check $<TARGET_FILE:enskog>)
+set_tests_properties(docs.cli_matches_help PROPERTIES LABELS unit)
 # The LAMMPS cross-check (label validation, but not part of the ye2005_quick fixture): its
 # own executable, tests that skip themselves where LAMMPS (lmp) is not installed. Each
 # runs enskog and LAMMPS side by side, so it counts as two processors.

@@ -1,14 +1,14 @@
 // `enskog export lammps CONFIG.toml [--set key=value ...] [--out DIR] [--force]`:
-// writes a LAMMPS input for the same system as `enskog run` (io/lammps_export.hpp).
+// writes a LAMMPS input for the same system as `enskog run` (export/lammps_export.hpp).
 #include <fmt/format.h>
 
 #include <memory>
 
 #include "commands.hpp"
 #include "enskog/app/run_simulation.hpp"
+#include "enskog/config/run_config.hpp"
 #include "enskog/core/error.hpp"
-#include "enskog/io/lammps_export.hpp"
-#include "enskog/io/run_config.hpp"
+#include "enskog/export/lammps_export.hpp"
 
 namespace enskog::cli {
 

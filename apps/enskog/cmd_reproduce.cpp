@@ -30,7 +30,8 @@ Action add_reproduce_command(CLI::App& app, int argc, char** argv) {
   cmd->add_option("paper", args->paper, "The paper: ye2005 (Ye, van der Hoef & Kuipers 2005)")
       ->required()
       ->check(CLI::IsMember({"ye2005"}));
-  auto* quick = cmd->add_flag("--quick", args->quick, "Shorter runs and fewer points (default; about 7.5 min on 2 cores)");
+  auto* quick =
+      cmd->add_flag("--quick", args->quick, "Shorter runs and fewer points (default; its time: docs/performance.md)");
   cmd->add_flag("--full", args->full, "Longer runs (200 time units) and phi every 0.05 (hours)")->excludes(quick);
   cmd->add_option("--out", args->out, "Output directory (default: out/ye2005-quick or out/ye2005-full)");
   cmd->add_option("--parallel", args->parallel, "Simulations at once (default: one per core)")

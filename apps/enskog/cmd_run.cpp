@@ -10,8 +10,8 @@
 #include "enskog/app/interrupt.hpp"
 #include "enskog/app/run_checkpoint.hpp"
 #include "enskog/app/run_simulation.hpp"
+#include "enskog/config/run_config.hpp"
 #include "enskog/core/error.hpp"
-#include "enskog/io/run_config.hpp"
 
 namespace enskog::cli {
 
@@ -25,6 +25,33 @@ struct RunArgs {
   bool force = false;
   bool quiet = false;
 };
+
+// A run killed before its first checkpoint (written after checkpoint.interval wall
+// seconds) left its config.toml and partial files but nothing to resume from: it starts
+// again from that config, and says so. Returns true where DIR holds a checkpoint (resume
+// as usual). A finished run (summary.json) without a checkpoint is refused, since a new
+// run would overwrite its results.
+bool restart_without_checkpoint(const std::filesystem::path& dir, const RunConfig& config, bool config_given) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (fs::exists(dir / checkpoint_file_name, ec)) return true;
+  const fs::path dir_config = dir / "config.toml";
+  if (!fs::exists(dir_config, ec)) {
+    throw Error("cannot resume: no checkpoint " + (dir / checkpoint_file_name).string() + " and no " +
+                dir_config.string() + " (is '" + dir.string() + "' a run's output directory?)");
+  }
+  if (fs::exists(dir / "summary.json", ec)) {
+    throw Error("cannot resume: no checkpoint " + (dir / checkpoint_file_name).string() + ", and the run in '" +
+                dir.string() + "' has finished (summary.json); start a new run with --out elsewhere");
+  }
+  if (config_given && resolved_config_text(load_run_config(dir_config)) != resolved_config_text(config)) {
+    throw Error("cannot resume: no checkpoint in '" + dir.string() + "', and CONFIG differs from its config.toml");
+  }
+  fmt::print(stderr,
+             "enskog: no checkpoint in '{}' (the run stopped before its first one); starting it again from {}\n",
+             dir.string(), dir_config.string());
+  return false;
+}
 
 }  // namespace
 
@@ -58,12 +85,16 @@ Action add_run_command(CLI::App& app) {
     RunOptions options;
     if (resuming) {
       options.out_dir = args->resume;
+      options.resume = true;
+      if (!restart_without_checkpoint(options.out_dir, config, !args->config.empty())) {
+        options.resume = false;
+        options.force = true;
+      }
     } else {
       options.out_dir = args->out.empty() ? std::filesystem::path("out") / std::filesystem::path(args->config).stem()
                                           : std::filesystem::path(args->out);
     }
-    options.force = args->force;
-    options.resume = resuming;
+    if (!resuming) options.force = args->force;
     options.progress = !args->quiet && ::isatty(STDERR_FILENO) != 0;
     install_interrupt_handlers();
     nlohmann::json summary;

@@ -11,7 +11,7 @@
 
 #include "commands.hpp"
 #include "enskog/core/error.hpp"
-#include "enskog/io/atomic_file.hpp"
+#include "enskog/serial/atomic_file.hpp"
 #include "enskog/theory/radial_distribution.hpp"
 #include "enskog/theory/transport.hpp"
 

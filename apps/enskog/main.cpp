@@ -9,7 +9,7 @@
 #include "enskog/core/version.hpp"
 
 int main(int argc, char** argv) {
-  // Named, so that --help says "enskog" however the program was started (README's copy).
+  // Named, so that --help says "enskog" however the program was started (docs/cli.md's copy).
   CLI::App app{"enskog: granular-gas particle simulations turned into kinetic-theory closures", "enskog"};
   app.set_version_flag("--version", std::string(enskog::version) + " (" + enskog::git_version + ")");
   app.require_subcommand(1);

@@ -1,5 +1,5 @@
 // A head-on binary collision ends with exactly -e times the approach velocity and lasts
-// the collision time t_c of the linear spring-dashpot (EQUATIONS.md, eq 15).
+// the collision time t_c of the linear spring-dashpot (docs/theory.md, eq 15).
 #include <gtest/gtest.h>
 
 #include "enskog/app/run_simulation.hpp"

@@ -3,7 +3,8 @@
 // summary.json apart from its performance block, as an uninterrupted run (soft spheres
 // with rescaling, with tuned random acceleration, with cohesion; hard spheres); SIGTERM
 // writes a checkpoint and exits 143; a damaged checkpoint or one of another config is
-// refused with exit 2 and a message that says which.
+// refused with exit 2 and a message that says which; a run killed before its first
+// checkpoint starts again from its config.toml.
 #include <fcntl.h>
 #include <gtest/gtest.h>
 #include <signal.h>
@@ -84,6 +85,20 @@ void expect_same_output(const fs::path& a, const fs::path& b) {
   }
 }
 
+// Starts `enskog run config --out part`, waits until it has written part/file, lets it
+// run on for `after`, and kills it with SIGKILL; fails if it ended before.
+void kill_run_once_written(const fs::path& config, const fs::path& part, const std::string& file,
+                           std::chrono::milliseconds after) {
+  const pid_t pid = spawn({"run", config.string(), "--out", part.string(), "--quiet"}, part.parent_path() / "part.log");
+  ASSERT_GT(pid, 0);
+  ASSERT_TRUE(wait_for(part / file, pid)) << "the run ended before it wrote " << file;
+  std::this_thread::sleep_for(after);
+  ::kill(pid, SIGKILL);
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  ASSERT_TRUE(WIFSIGNALED(status)) << "the run finished before it could be killed";
+}
+
 // Runs config once through and once killed (SIGKILL) a little after its first
 // checkpoint and resumed, and compares.
 void expect_exact_resume(const std::string& name, const std::string& config_text) {
@@ -94,14 +109,8 @@ void expect_exact_resume(const std::string& name, const std::string& config_text
   ASSERT_EQ(run({"run", config.string(), "--out", (dir / "full").string(), "--quiet"}, dir / "full.log", &text), 0)
       << text;
   const fs::path part = dir / "part";
-  const pid_t pid = spawn({"run", config.string(), "--out", part.string(), "--quiet"}, dir / "part.log");
-  ASSERT_GT(pid, 0);
-  ASSERT_TRUE(wait_for(part / "checkpoint.bin", pid)) << "no checkpoint before the run ended";
-  std::this_thread::sleep_for(std::chrono::milliseconds(15));
-  ::kill(pid, SIGKILL);
-  int status = 0;
-  ::waitpid(pid, &status, 0);
-  ASSERT_TRUE(WIFSIGNALED(status)) << "the run finished before it could be killed";
+  kill_run_once_written(config, part, "checkpoint.bin", std::chrono::milliseconds(15));
+  if (::testing::Test::HasFatalFailure()) return;
   ASSERT_FALSE(fs::exists(part / "summary.json"));
   ASSERT_EQ(run({"run", "--resume", part.string(), "--quiet"}, dir / "resume.log", &text), 0) << text;
   expect_same_output(dir / "full", part);
@@ -202,6 +211,42 @@ histogram_times = [5.0, 100.0]
 )";
 
 TEST(CheckpointCli, HardRescaleKilledAndResumedIsIdentical) { expect_exact_resume("hard_rescale", hard_config); }
+
+// A run killed before its first checkpoint (none by steps here, and the wall-clock one
+// comes after a minute) is started again by --resume from its directory's config.toml,
+// which says so, and ends as the uninterrupted run does.
+TEST(CheckpointCli, KilledBeforeItsFirstCheckpointStartsAgainOnResume) {
+  const fs::path dir = test_dir("before_first");
+  const fs::path config = dir / "run.toml";
+  std::ofstream(config) << R"(
+[system]
+n_particles = 256
+phi = 0.3
+init = "fcc"
+[contact]
+restitution = 0.9
+[run]
+equilibration_steps = 2000
+steps = 200000
+sample_every = 50
+)";
+  std::string text;
+  ASSERT_EQ(run({"run", config.string(), "--out", (dir / "full").string(), "--quiet"}, dir / "full.log", &text), 0)
+      << text;
+  const fs::path part = dir / "part";
+  kill_run_once_written(config, part, "config.toml", std::chrono::milliseconds(0));
+  if (::testing::Test::HasFatalFailure()) return;
+  ASSERT_FALSE(fs::exists(part / "checkpoint.bin"));
+  ASSERT_EQ(run({"run", "--resume", part.string(), "--quiet"}, dir / "resume.log", &text), 0) << text;
+  EXPECT_NE(text.find("starting it again from"), std::string::npos) << text;
+  expect_same_output(dir / "full", part);
+  // Without config.toml there is nothing to start from: refused, naming what is missing.
+  const fs::path empty = dir / "empty";
+  fs::create_directories(empty);
+  EXPECT_EQ(run({"run", "--resume", empty.string()}, dir / "log", &text), 2);
+  EXPECT_NE(text.find("no checkpoint"), std::string::npos) << text;
+  fs::remove_all(dir);
+}
 
 // A short complete run, for the refusals.
 fs::path finished_run(const fs::path& dir, const std::string& name, const std::string& phi) {

@@ -8,7 +8,7 @@
 
 #include "enskog/core/error.hpp"
 #include "enskog/core/rng.hpp"
-#include "enskog/io/checkpoint.hpp"
+#include "enskog/serial/checkpoint.hpp"
 
 namespace {
 

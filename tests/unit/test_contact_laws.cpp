@@ -1,4 +1,4 @@
-// The contact laws against their closed forms (EQUATIONS.md eqs 15-19).
+// The contact laws against their closed forms (docs/theory.md, eqs 15-19).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -29,7 +29,7 @@ TEST(SpringDashpot, DampingFollowsRestitution) {
 }
 
 TEST(SpringDashpot, PaperCollisionTime) {
-  // EQUATIONS.md: K = 7e4 gives t_c ~= 0.0172 (about 170 steps of 1e-4).
+  // docs/theory.md, eq 15: K = 7e4 gives t_c ~= 0.0172 (about 170 steps of 1e-4).
   const double meff = units::mass / 2;
   EXPECT_NEAR(SpringDashpot::from_restitution(7e4, 0.9, meff).collision_time(meff), 0.0172, 2e-4);
 }

@@ -7,8 +7,8 @@
 #include <string>
 
 #include "enskog/app/run_simulation.hpp"
+#include "enskog/config/run_config.hpp"
 #include "enskog/core/error.hpp"
-#include "enskog/io/run_config.hpp"
 
 namespace enskog {
 namespace {

@@ -1,5 +1,5 @@
 // `enskog export lammps` without LAMMPS: the files written, the numbers in them
-// (recomputed here from EQUATIONS.md, not taken from the exporter), the start state
+// (recomputed here from docs/theory.md, not taken from the exporter), the start state
 // against the first snapshot of `enskog run`, and the refusal of what has no LAMMPS
 // equivalent. The runs against LAMMPS itself are in tests/validation/lammps/.
 #include <gtest/gtest.h>
@@ -18,11 +18,11 @@
 
 #include "../test_support.hpp"
 #include "enskog/app/run_simulation.hpp"
+#include "enskog/config/run_config.hpp"
 #include "enskog/contact/hamaker.hpp"
 #include "enskog/core/error.hpp"
-#include "enskog/io/lammps_export.hpp"
-#include "enskog/io/run_config.hpp"
-#include "enskog/io/snapshot_files.hpp"
+#include "enskog/export/lammps_export.hpp"
+#include "enskog/serial/snapshot_files.hpp"
 
 namespace {
 
@@ -91,7 +91,7 @@ DataFile read_data(const std::string& text) {
 }
 
 const double pi = std::numbers::pi;
-const double mass = 4.0 / 3.0 * pi;  // radius 1, density 1 (EQUATIONS.md, Table 1)
+const double mass = 4.0 / 3.0 * pi;  // radius 1, density 1 (docs/theory.md, Table 1)
 
 enskog::RunConfig config_with(const std::vector<std::string>& overrides) {
   return enskog::parse_run_config(toml::table{}, overrides);
@@ -103,7 +103,7 @@ TEST(LammpsExport, DeckHoldsTheMappedNumbers) {
                    "run.equilibration_steps=1000", "run.steps=5000", "run.sample_every=50", "run.skin=0.12"});
   const auto input = enskog::make_lammps_input(config, enskog::initial_system(config), "test");
   const std::string& deck = input.deck;
-  // gamma_n = eta / m_eff, eta from e (EQUATIONS.md under eq 15), m_eff = m/2.
+  // gamma_n = eta / m_eff, eta from e (docs/theory.md, eq 15), m_eff = m/2.
   const double meff = mass / 2.0, le = std::log(0.9);
   const double eta = 2.0 * std::sqrt(meff * 70000.0) * (-le) / std::sqrt(pi * pi + le * le);
   const auto pair = command(deck, "pair_style");
@@ -288,7 +288,7 @@ TEST(LammpsExport, VdwTableIsEnskogsHamakerLaw) {
     rows.push_back(v);
   }
   ASSERT_EQ(static_cast<long>(rows.size()), n);
-  // eqs 16-17 and the integral of 17 (EQUATIONS.md), written out here.
+  // eqs 16-17 and the integral of 17 (docs/theory.md), written out here.
   const auto force = [&](double r) { return -a * d / (12.0 * std::pow(std::max(r - d, z0), 2)); };
   const auto energy = [&](double r) {
     const double z = r - d;

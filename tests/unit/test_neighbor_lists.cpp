@@ -13,7 +13,7 @@
 
 #include "enskog/core/error.hpp"
 #include "enskog/hard/neighbor_lists.hpp"
-#include "enskog/io/checkpoint.hpp"
+#include "enskog/serial/checkpoint.hpp"
 
 namespace enskog {
 namespace {

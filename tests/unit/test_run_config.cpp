@@ -6,8 +6,8 @@
 #include <filesystem>
 #include <fstream>
 
+#include "enskog/config/run_config.hpp"
 #include "enskog/core/error.hpp"
-#include "enskog/io/run_config.hpp"
 
 namespace enskog {
 namespace {

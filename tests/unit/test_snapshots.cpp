@@ -22,9 +22,9 @@
 #include "enskog/app/interrupt.hpp"
 #include "enskog/app/run_checkpoint.hpp"
 #include "enskog/app/run_simulation.hpp"
+#include "enskog/config/run_config.hpp"
 #include "enskog/core/error.hpp"
 #include "enskog/init/initial_state.hpp"
-#include "enskog/io/run_config.hpp"
 
 namespace enskog {
 namespace {

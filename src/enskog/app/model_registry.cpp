@@ -19,11 +19,10 @@ const std::map<std::string, ModelRunner>& registry() {
 
 }  // namespace
 
-std::vector<std::string> registered_models() { return names_of(registry()); }
-
 ModelRunner model_runner(const std::string& name) {
   const auto it = registry().find(name);
-  if (it == registry().end()) throw Error("system.model", "\"" + name + "\"", "is not a registered model");
+  if (it == registry().end())
+    throw Error("system.model", "\"" + name + "\"", "must be one of " + quoted_list(names_of(registry())));
   return it->second;
 }
 

@@ -15,6 +15,5 @@ void run_hard_model(RunContext& context);
 
 // Throws enskog::Error naming system.model if the name is not registered.
 ModelRunner model_runner(const std::string& name);
-std::vector<std::string> registered_models();
 
 }  // namespace enskog

@@ -1,4 +1,4 @@
-// The checkpoint of an `enskog run` (OUT/checkpoint.bin, io/checkpoint.hpp's format).
+// The checkpoint of an `enskog run` (OUT/checkpoint.bin, serial/checkpoint.hpp's format).
 // Its payload, in order:
 //
 //   "enskog_run"   enskog version, git version, the resolved config text
@@ -20,7 +20,7 @@
 #include <vector>
 
 #include "enskog/app/run_context.hpp"
-#include "enskog/io/checkpoint.hpp"
+#include "enskog/serial/checkpoint.hpp"
 
 namespace enskog {
 

@@ -10,11 +10,11 @@
 #include <vector>
 
 #include "enskog/app/run_simulation.hpp"
+#include "enskog/config/run_config.hpp"
 #include "enskog/core/system.hpp"
-#include "enskog/io/checkpoint.hpp"
-#include "enskog/io/run_config.hpp"
 #include "enskog/measure/observer.hpp"
 #include "enskog/measure/thermo_observer.hpp"
+#include "enskog/serial/checkpoint.hpp"
 
 namespace enskog {
 

@@ -13,6 +13,8 @@
 #include "enskog/app/run_checkpoint.hpp"
 #include "enskog/drive/registry.hpp"
 #include "enskog/hard/hard_sphere_engine.hpp"
+#include "enskog/theory/collision_rate.hpp"
+#include "enskog/theory/radial_distribution.hpp"
 
 namespace enskog {
 
@@ -21,10 +23,9 @@ namespace {
 // Enskog's mean free time 1 / (4 n d^2 g0 sqrt(pi T / m)) with the Carnahan-Starling g0,
 // for the summary (the measured one is beside it).
 double enskog_mean_free_time(const System& s, double temperature) {
-  const double phi = s.packing_fraction();
-  const double g0 = (1.0 - 0.5 * phi) / std::pow(1.0 - phi, 3);
+  const double g0 = theory::carnahan_starling_g0(s.packing_fraction());
   const double n = static_cast<double>(s.size()) / s.box.volume();
-  return 1.0 / (4.0 * n * s.diameter * s.diameter * g0 * std::sqrt(std::numbers::pi * temperature / s.mass));
+  return theory::enskog_mean_free_time(n, s.diameter, s.mass, temperature, g0);
 }
 
 }  // namespace

@@ -7,7 +7,7 @@
 #include <memory>
 #include <vector>
 
-#include "enskog/io/run_config.hpp"
+#include "enskog/config/run_config.hpp"
 #include "enskog/measure/observer.hpp"
 #include "enskog/measure/thermo_observer.hpp"
 

@@ -18,8 +18,10 @@
 #include "enskog/core/error.hpp"
 #include "enskog/core/version.hpp"
 #include "enskog/init/initial_state.hpp"
-#include "enskog/io/atomic_file.hpp"
 #include "enskog/measure/thermo_observer.hpp"
+#include "enskog/serial/atomic_file.hpp"
+#include "enskog/theory/collision_rate.hpp"
+#include "enskog/theory/radial_distribution.hpp"
 
 namespace enskog {
 
@@ -30,11 +32,10 @@ nlohmann::json toml_to_json(const toml::table& table) {
 }
 
 double random_acceleration_guess(const RunConfig& c, const System& s, double interval) {
-  const double phi = c.system.phi;
-  const double g0 = (1.0 - 0.5 * phi) / std::pow(1.0 - phi, 3);
+  const double g0 = theory::carnahan_starling_g0(c.system.phi);
   const double n = static_cast<double>(s.size()) / s.box.volume();
   const double t = c.drive.temperature;
-  const double omega = 4.0 * n * s.diameter * s.diameter * g0 * std::sqrt(std::numbers::pi * t / s.mass);
+  const double omega = theory::enskog_collision_frequency(n, s.diameter, s.mass, t, g0);
   const double e = c.contact.restitution;
   return std::sqrt(3.0 * (1.0 - e * e) * omega * t / (s.mass * interval));
 }

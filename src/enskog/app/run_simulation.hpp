@@ -7,9 +7,9 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "enskog/config/run_config.hpp"
 #include "enskog/contact/normal_contact_law.hpp"
 #include "enskog/core/system.hpp"
-#include "enskog/io/run_config.hpp"
 
 namespace enskog {
 

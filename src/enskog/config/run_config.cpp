@@ -1,4 +1,4 @@
-#include "enskog/io/run_config.hpp"
+#include "enskog/config/run_config.hpp"
 
 #include <algorithm>
 #include <cmath>

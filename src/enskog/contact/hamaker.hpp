@@ -2,7 +2,9 @@
 // surface distance Z = r - d (eqs 16-18). The force saturates below the inner cut-off
 // Z0, also for overlapping pairs (eq 17), and is cut at an outer range Z_max that the
 // paper does not give. The potential is the integral of the force, continuous at Z0
-// (EQUATIONS.md, note on eq 19); the printed eq 19 is not consistent with eq 17.
+// (docs/theory.md, eq 19); the printed eq 19 is not consistent with eq 17. Eq 16 as the
+// paper prints it, A d / (12 Z^2), is twice the Derjaguin force A R / (12 Z^2) of two
+// equal spheres; the code follows the paper, whose quoted w and force ratio need it.
 #pragma once
 
 #include <algorithm>

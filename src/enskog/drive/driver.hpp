@@ -10,7 +10,7 @@
 #include <string>
 
 #include "enskog/core/system.hpp"
-#include "enskog/io/checkpoint.hpp"
+#include "enskog/serial/checkpoint.hpp"
 
 namespace enskog {
 

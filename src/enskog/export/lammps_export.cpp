@@ -1,4 +1,4 @@
-#include "enskog/io/lammps_export.hpp"
+#include "enskog/export/lammps_export.hpp"
 
 #include <fmt/format.h>
 
@@ -12,7 +12,7 @@
 #include "enskog/core/error.hpp"
 #include "enskog/core/units.hpp"
 #include "enskog/core/version.hpp"
-#include "enskog/io/atomic_file.hpp"
+#include "enskog/serial/atomic_file.hpp"
 
 namespace enskog {
 
@@ -166,7 +166,7 @@ std::string deck(const LammpsMapping& m, const RunConfig& config, const std::str
       "#   lmp -in {}\n"
       "# {} gets one line per measured sample: step, y, y_contact, y_cohesive, T (y as in enskog's\n"
       "# summary.json, eq 27: the pair virial over 3 N T); the log ends with y_mean.\n"
-      "# Mapping (src/enskog/io/lammps_export.hpp): reduced units as LAMMPS lj units; gamma_n = eta / m_eff\n"
+      "# Mapping (src/enskog/export/lammps_export.hpp): reduced units as LAMMPS lj units; gamma_n = eta / m_eff\n"
       "# with m_eff = m/2 (gran/hooke's normal force is kn delta - m_eff gamma_n v_n); no tangential force.\n\n",
       version, git_version, source, config.system.n_particles, config.system.phi, c.stiffness, c.restitution, c.hamaker,
       config.drive.kind, m.temperature, m.dt, config.run.equilibration_steps, config.run.steps, m.sample_every,

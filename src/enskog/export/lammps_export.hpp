@@ -42,9 +42,9 @@
 #include <filesystem>
 #include <string>
 
+#include "enskog/config/run_config.hpp"
 #include "enskog/contact/hamaker.hpp"
 #include "enskog/core/system.hpp"
-#include "enskog/io/run_config.hpp"
 
 namespace enskog {
 

@@ -420,7 +420,6 @@ void HardSphereEngine::save_state(CheckpointWriter& out) const {
   out.put(stale_);
   out.put(collapse_check_collisions_);
   out.put(collapse_check_time_);
-  out.put(thermal_time_);
 }
 
 void HardSphereEngine::restore_state(CheckpointReader& in) {
@@ -468,7 +467,6 @@ void HardSphereEngine::restore_state(CheckpointReader& in) {
   in.get(stale_);
   in.get(collapse_check_collisions_);
   in.get(collapse_check_time_);
-  in.get(thermal_time_);
 }
 
 }  // namespace enskog

@@ -27,9 +27,10 @@
 
 #include "enskog/core/huge_page_allocator.hpp"
 #include "enskog/core/system.hpp"
+#include "enskog/hard/collision_sums.hpp"
 #include "enskog/hard/event_calendar.hpp"
 #include "enskog/hard/neighbor_lists.hpp"
-#include "enskog/io/checkpoint.hpp"
+#include "enskog/serial/checkpoint.hpp"
 
 namespace enskog {
 
@@ -44,15 +45,6 @@ struct HardEngineSettings {
   double list_diameter = 0.0;    // 0: the System's diameter
   bool sort_by_position = true;  // reorder the System's store along a Morton curve at the start
   bool wide_lists = false;       // 32-bit list entries even where 16 bits would do (for tests)
-};
-
-// What the collisions did since the last reset, for the observers: the collisional
-// virial and the time integral of the kinetic energy give y = W / (2 int E_k dt).
-struct CollisionSums {
-  std::uint64_t collisions = 0;
-  double virial = 0.0;                 // sum of dp_i . r_ij
-  double kinetic_time_integral = 0.0;  // int E_k dt
-  double duration = 0.0;
 };
 
 class HardSphereEngine {
@@ -227,7 +219,6 @@ class HardSphereEngine {
   std::uint64_t collisions_ = 0, rebuilds_ = 0, stale_ = 0;
   std::uint64_t collapse_check_collisions_ = 0;
   double collapse_check_time_ = 0.0;
-  double thermal_time_ = 0.0;
 
   void (*hook_)(void*, const HardSphereEngine&) = nullptr;
   void* hook_context_ = nullptr;

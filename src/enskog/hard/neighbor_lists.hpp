@@ -19,7 +19,7 @@
 
 #include "enskog/core/error.hpp"
 #include "enskog/core/huge_page_allocator.hpp"
-#include "enskog/io/checkpoint.hpp"
+#include "enskog/serial/checkpoint.hpp"
 
 namespace enskog {
 

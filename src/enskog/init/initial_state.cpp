@@ -12,9 +12,9 @@
 #include "enskog/core/rng.hpp"
 #include "enskog/init/lubachevsky_stillinger.hpp"
 #include "enskog/init/random_packing.hpp"
-#include "enskog/io/snapshot_files.hpp"
 #include "enskog/neighbor/cell_list.hpp"
 #include "enskog/neighbor/periodic_shift.hpp"
+#include "enskog/serial/snapshot_files.hpp"
 
 namespace enskog {
 
@@ -33,7 +33,7 @@ const std::map<std::string, Placer>& registry() {
        }},
       // Random starts: Lubachevsky-Stillinger compression ("random", also under its own
       // name), or the faster soft compression, whose states have 4-14 times as many
-      // near-contacts as an equilibrium hard-sphere fluid (README, "Initial states").
+      // near-contacts as an equilibrium hard-sphere fluid (docs/config.md, "Initial states").
       {"random",
        [](System& s, const InitOptions& o) {
          compress_lubachevsky_stillinger(s, o.seed);

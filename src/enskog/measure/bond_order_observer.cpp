@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "enskog/io/atomic_file.hpp"
+#include "enskog/serial/atomic_file.hpp"
 
 namespace enskog {
 

@@ -9,9 +9,9 @@
 #include <nlohmann/json.hpp>
 
 #include "enskog/core/system.hpp"
-#include "enskog/hard/hard_sphere_engine.hpp"
-#include "enskog/io/checkpoint.hpp"
-#include "enskog/soft/pair_forces.hpp"
+#include "enskog/hard/collision_sums.hpp"
+#include "enskog/serial/checkpoint.hpp"
+#include "enskog/soft/pair_sums.hpp"
 
 namespace enskog {
 

@@ -7,8 +7,8 @@
 #include <cmath>
 
 #include "enskog/core/error.hpp"
-#include "enskog/io/atomic_file.hpp"
-#include "enskog/io/snapshot_files.hpp"
+#include "enskog/serial/atomic_file.hpp"
+#include "enskog/serial/snapshot_files.hpp"
 
 namespace enskog {
 

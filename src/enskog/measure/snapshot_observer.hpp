@@ -1,4 +1,4 @@
-// Particle snapshots for OVITO and ParaView (formats in io/snapshot_files.hpp): at the
+// Particle snapshots for OVITO and ParaView (formats in serial/snapshot_files.hpp): at the
 // first sample at or after each multiple of `interval` of simulated time (t = 0
 // included; 0: none during the run), and of the final state in finish() unless the last
 // frame already is of that time.

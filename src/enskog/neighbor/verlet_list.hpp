@@ -10,8 +10,8 @@
 #include <vector>
 
 #include "enskog/core/system.hpp"
-#include "enskog/io/checkpoint.hpp"
 #include "enskog/neighbor/cell_list.hpp"
+#include "enskog/serial/checkpoint.hpp"
 
 namespace enskog {
 

@@ -12,8 +12,8 @@
 #include <utility>
 #include <vector>
 
-#include "enskog/io/csv_table.hpp"
 #include "enskog/reproduce/report.hpp"
+#include "enskog/serial/csv_table.hpp"
 #include "enskog/sweep/sweep_runner.hpp"
 
 namespace enskog::reproduce::detail {

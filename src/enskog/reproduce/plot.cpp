@@ -6,7 +6,7 @@
 #include <cstdlib>
 
 #include "enskog/core/error.hpp"
-#include "enskog/io/atomic_file.hpp"
+#include "enskog/serial/atomic_file.hpp"
 
 namespace enskog::reproduce {
 

@@ -5,7 +5,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "enskog/io/atomic_file.hpp"
+#include "enskog/serial/atomic_file.hpp"
 
 namespace enskog::reproduce {
 

@@ -12,10 +12,10 @@
 
 #include "enskog/core/error.hpp"
 #include "enskog/core/version.hpp"
-#include "enskog/io/atomic_file.hpp"
 #include "enskog/reproduce/plot.hpp"
 #include "enskog/reproduce/report.hpp"
 #include "enskog/reproduce/ye2005_figures.hpp"
+#include "enskog/serial/atomic_file.hpp"
 #include "enskog/sweep/sweep_runner.hpp"
 
 namespace enskog::reproduce {

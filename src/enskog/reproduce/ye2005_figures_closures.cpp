@@ -8,8 +8,8 @@
 #include <cmath>
 
 #include "enskog/analysis/power_fit.hpp"
-#include "enskog/io/csv_table.hpp"
 #include "enskog/reproduce/ye2005_figures.hpp"
+#include "enskog/serial/csv_table.hpp"
 #include "enskog/theory/radial_distribution.hpp"
 
 namespace enskog::reproduce::detail {

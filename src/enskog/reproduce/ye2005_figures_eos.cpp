@@ -78,7 +78,7 @@ FigureReport figure_vdw(const Context& c, int number) {
          Verdict::shown});
     r.note =
         "The paper's printed eq 19 is not the integral of its eq 17; we use the potential that integrates the "
-        "force (EQUATIONS.md), which gives the quoted w either way.";
+        "force (docs/theory.md, eq 19), which gives the quoted w either way.";
   }
   return r;
 }

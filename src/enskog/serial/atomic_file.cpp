@@ -1,4 +1,4 @@
-#include "enskog/io/atomic_file.hpp"
+#include "enskog/serial/atomic_file.hpp"
 
 #include <fcntl.h>
 #include <unistd.h>

@@ -1,10 +1,10 @@
-#include "enskog/io/checkpoint.hpp"
+#include "enskog/serial/checkpoint.hpp"
 
 #include <fmt/format.h>
 
 #include <fstream>
 
-#include "enskog/io/atomic_file.hpp"
+#include "enskog/serial/atomic_file.hpp"
 
 namespace enskog {
 

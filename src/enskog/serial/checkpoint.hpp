@@ -26,7 +26,9 @@
 
 namespace enskog {
 
-inline constexpr std::uint32_t checkpoint_format_version = 5;  // 2: the snapshot observer; 3: single-precision cell centres; 4: 16-bit neighbour lists; 5: single-precision shell centres
+// 2: the snapshot observer; 3: single-precision cell centres; 4: 16-bit neighbour lists;
+// 5: single-precision shell centres; 6: the hard engine no longer saves an unused time.
+inline constexpr std::uint32_t checkpoint_format_version = 6;
 inline constexpr std::size_t checkpoint_header_size = 32;
 
 // FNV-1a, 64 bits.

@@ -1,4 +1,4 @@
-#include "enskog/io/csv_table.hpp"
+#include "enskog/serial/csv_table.hpp"
 
 #include <cstdlib>
 #include <fstream>

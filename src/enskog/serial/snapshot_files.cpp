@@ -1,4 +1,4 @@
-#include "enskog/io/snapshot_files.hpp"
+#include "enskog/serial/snapshot_files.hpp"
 
 #include <fmt/format.h>
 

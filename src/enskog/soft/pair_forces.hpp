@@ -16,18 +16,9 @@
 #include "enskog/contact/normal_contact_law.hpp"
 #include "enskog/core/system.hpp"
 #include "enskog/neighbor/verlet_list.hpp"
+#include "enskog/soft/pair_sums.hpp"
 
 namespace enskog {
-
-struct PairSums {
-  double virial_contact = 0.0;   // sum over pairs of F_contact . r_ij
-  double virial_cohesive = 0.0;  // sum over pairs of F_vdW . r_ij (negative)
-  double potential = 0.0;        // spring + vdW potential energy
-  double max_overlap = 0.0;
-  std::size_t contacts = 0;
-  // Sum over particles of |v + kick F|^2 with the new forces (see compute()).
-  double kicked_speed2 = 0.0;
-};
 
 // A force on j found by the owner of i, for j's owner to add.
 struct DeferredForce {

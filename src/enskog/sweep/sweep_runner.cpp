@@ -21,8 +21,12 @@
 #include "enskog/app/run_checkpoint.hpp"
 #include "enskog/app/run_simulation.hpp"
 #include "enskog/core/error.hpp"
+#include "enskog/core/units.hpp"
 #include "enskog/core/version.hpp"
-#include "enskog/io/atomic_file.hpp"
+#include "enskog/serial/atomic_file.hpp"
+#include "enskog/theory/collision_rate.hpp"
+#include "enskog/theory/radial_distribution.hpp"
+#include "enskog/theory/transport.hpp"
 
 namespace enskog {
 
@@ -37,9 +41,9 @@ double estimated_seconds(const RunConfig& c) {
   const double n = static_cast<double>(c.system.n_particles);
   if (c.hard()) {
     const double phi = c.system.phi;
-    const double g0 = (1.0 - 0.5 * phi) / std::pow(1.0 - phi, 3);
-    const double number_density = phi / (std::numbers::pi / 6.0 * 8.0);  // d = 2
-    const double omega = 4.0 * number_density * 4.0 * g0 * std::sqrt(std::numbers::pi * c.drive.temperature / 4.18879);
+    const double omega =
+        theory::enskog_collision_frequency(theory::number_density(phi, units::diameter), units::diameter, units::mass,
+                                           c.drive.temperature, theory::carnahan_starling_g0(phi));
     return 0.5 * n * omega * (c.run.equilibration_time + c.run.time) / 1.0e6;
   }
   const double steps = static_cast<double>(c.run.equilibration_steps + c.run.steps);

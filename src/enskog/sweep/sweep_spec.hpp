@@ -11,7 +11,7 @@
 #include <utility>
 #include <vector>
 
-#include "enskog/io/run_config.hpp"
+#include "enskog/config/run_config.hpp"
 
 namespace enskog {
 

@@ -26,7 +26,7 @@ void require_below(double phi, double phi_max, const char* closure) {
 
 G0 carnahan_starling(double phi) {
   const double u = 1.0 - phi;
-  return {(1.0 - 0.5 * phi) / (u * u * u), (2.5 - phi) / (u * u * u * u)};
+  return {carnahan_starling_g0(phi), (2.5 - phi) / (u * u * u * u)};
 }
 
 // k / (1 - (phi / phi_max)^(1/3)): Savage (k = 1), Ding-Gidaspow (k = 3/5), Sinclair-Jackson.
@@ -114,6 +114,8 @@ const std::map<std::string, Closure>& registry() {
 }
 
 }  // namespace
+
+double carnahan_starling_g0(double phi) { return (1.0 - 0.5 * phi) / std::pow(1.0 - phi, 3); }
 
 std::vector<std::string> closure_names() { return names_of(registry()); }
 

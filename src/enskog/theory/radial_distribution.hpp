@@ -30,6 +30,9 @@ struct ClosureParameters {
 G0 contact_value(const std::string& closure, double phi, const ClosureParameters& parameters = {});
 std::vector<std::string> closure_names();
 
+// Carnahan-Starling g0 = (1 - phi/2) / (1 - phi)^3 (eq 11), the one home of the form the
+// runs use (the driver's first amplitude, the Enskog mean free time, sweep estimates).
+double carnahan_starling_g0(double phi);
 // Hansen-Goos compressibility factor Z = p V / (N k T) of the hard-sphere fluid.
 double hansen_goos_z(double phi);
 // Excess compressibility of Carnahan-Starling (eq 29), y = (4 phi - 2 phi^2) / (1 - phi)^3.

@@ -6,8 +6,8 @@
 #include <string>
 
 #include "enskog/app/run_simulation.hpp"
+#include "enskog/config/run_config.hpp"
 #include "enskog/core/version.hpp"
-#include "enskog/io/run_config.hpp"
 #include "enskog/theory/radial_distribution.hpp"
 
 int main(int argc, char** argv) {
@@ -36,7 +36,7 @@ steps = 5000
   const auto summary = enskog::run_simulation(config, options);
   const double y = summary["y"]["mean"].get<double>();
   if (!std::isfinite(y) || y <= 0.0 || !std::filesystem::exists(options.out_dir / "summary.json")) return 1;
-  std::printf("enskog %s (%s) from %s: g0_CS(0.3) = %.6f, y(phi = 0.2) = %.4f\n", enskog::version,
-              enskog::git_version, ENSKOG_EXECUTABLE, g0, y);
+  std::printf("enskog %s (%s) from %s: g0_CS(0.3) = %.6f, y(phi = 0.2) = %.4f\n", enskog::version, enskog::git_version,
+              ENSKOG_EXECUTABLE, g0, y);
   return 0;
 }
