@@ -28,7 +28,7 @@ QUICK = "--quick" in sys.argv[1:] or os.environ.get("ENSKOG_EXAMPLE_QUICK") == "
 print(f"enskog {enskog.__version__} ({enskog.git_version}){' quick' if QUICK else ''}")
 
 # %% [markdown]
-# The base config: every key not given keeps its default (see README.md, Config keys).
+# The base config: every key not given keeps its default (see docs/config.md, Config keys).
 # Each point of the sweep changes only system.phi.
 
 # %%
