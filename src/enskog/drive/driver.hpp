@@ -8,11 +8,17 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "enskog/core/system.hpp"
 #include "enskog/serial/checkpoint.hpp"
 
 namespace enskog {
+
+// One velocity change per particle, as three arrays of the system's size.
+struct VelocityKicks {
+  std::vector<double> dvx, dvy, dvz;
+};
 
 class Driver {
  public:
@@ -24,6 +30,15 @@ class Driver {
   // into its next pass over the particles instead of calling apply. Others return none.
   [[nodiscard]] virtual std::optional<double> velocity_scale(std::size_t /*n*/, double /*kinetic_energy*/) const {
     return std::nullopt;
+  }
+  // A driver whose action this step is v_i += dv_i, with kicks that do not depend on the
+  // velocities and sum to zero, draws them here (and apply must then do exactly that);
+  // the engine adds them in its next pass over the particles instead of calling apply,
+  // as it folds a rescale. Others return nullptr. kinetic_energy is that of the
+  // velocities before the kicks.
+  [[nodiscard]] virtual const VelocityKicks* velocity_kicks(const System& /*system*/, double /*dt*/,
+                                                            double /*kinetic_energy*/) {
+    return nullptr;
   }
   // Called once when the measured part of the run begins (tuning drivers freeze here).
   virtual void end_equilibration() {}

@@ -13,43 +13,89 @@ RandomAccelerationDriver::RandomAccelerationDriver(const RandomAccelerationSetti
       tuning_(!settings.amplitude.has_value()),
       rng_(make_rng(settings.seed, RngStream::driver)) {}
 
-void RandomAccelerationDriver::apply(System& system, double dt, double kinetic_energy) {
+namespace {
+
+// R uniform in [-1, 1) from 32 random bits, plenty for a kick.
+inline double symmetric(Rng& rng) { return static_cast<double>(static_cast<std::int32_t>(rng())) * 0x1.0p-31; }
+
+// Fills a, b, s with n points (a, b) uniform in the unit disc (0 < s = a^2 + b^2 < 1),
+// for Marsaglia's (1972) direction on the sphere, without trigonometry. Candidates from
+// the square are written at the end and kept by moving the end on only when inside, so
+// the loop has no branch on the draw (about one in five is rejected: a branch on it
+// would be mispredicted that often). a, b, s need room for n + batch entries.
+void fill_unit_disc(Rng& rng, std::size_t n, double* __restrict a, double* __restrict b, double* __restrict s) {
+  std::size_t count = 0;
+  while (count < n) {
+    const std::size_t batch = (n - count) + (n - count) / 4 + 4;  // expected acceptance pi/4
+    const std::size_t room = n + n / 4 + 4;
+    for (std::size_t k = 0; k < batch && count < room; ++k) {
+      const double x = symmetric(rng);
+      const double y = symmetric(rng);
+      const double r2 = x * x + y * y;
+      a[count] = x;
+      b[count] = y;
+      s[count] = r2;
+      count += static_cast<std::size_t>(r2 < 1.0) & static_cast<std::size_t>(r2 > 0.0);
+    }
+  }
+}
+
+}  // namespace
+
+void RandomAccelerationDriver::draw_kicks(const System& system, double dt, double kinetic_energy) {
   const std::size_t n = system.size();
   if (tuning_) tune(n, kinetic_energy);
-  auto& p = system.particles;
-  const double kick = amplitude_ * dt;
+  const std::size_t room = n + n / 4 + 4;
+  if (disc_a_.size() < room) {
+    disc_a_.resize(room);
+    disc_b_.resize(room);
+    disc_s_.resize(room);
+    kicks_.dvx.resize(n);
+    kicks_.dvy.resize(n);
+    kicks_.dvz.resize(n);
+  }
+  double* __restrict dvx = kicks_.dvx.data();
+  double* __restrict dvy = kicks_.dvy.data();
+  double* __restrict dvz = kicks_.dvz.data();
+  // R first (into dvz), then the directions: u = (2 a sqrt(1 - s), 2 b sqrt(1 - s), 1 - 2 s).
+  for (std::size_t i = 0; i < n; ++i) dvz[i] = symmetric(rng_) * amplitude_ * dt;
+  fill_unit_disc(rng_, n, disc_a_.data(), disc_b_.data(), disc_s_.data());
+  const double* __restrict a = disc_a_.data();
+  const double* __restrict b = disc_b_.data();
+  const double* __restrict s = disc_s_.data();
+  for (std::size_t i = 0; i < n; ++i) {
+    const double kick_r = dvz[i];
+    const double scale = 2.0 * std::sqrt(1.0 - s[i]) * kick_r;
+    dvx[i] = a[i] * scale;
+    dvy[i] = b[i] * scale;
+    dvz[i] = (1.0 - 2.0 * s[i]) * kick_r;
+  }
   Vec3 added;
-  // 32 random bits per number are plenty for a kick; with Marsaglia's (1972) direction
-  // (no trigonometry) this is about 4x cheaper than 53-bit uniforms with cos and sin.
-  auto symmetric = [this] { return static_cast<double>(static_cast<std::int32_t>(rng_())) * 0x1.0p-31; };
-  for (std::size_t i = 0; i < n; ++i) {
-    const double r = symmetric();  // R uniform in [-1, 1)
-    // Uniform direction on the sphere (Marsaglia): (a, b) uniform in the unit disc,
-    // s = a^2 + b^2, u = (2 a sqrt(1 - s), 2 b sqrt(1 - s), 1 - 2 s).
-    double a = 0.0;
-    double b = 0.0;
-    double s = 2.0;
-    while (s >= 1.0 || s == 0.0) {
-      a = symmetric();
-      b = symmetric();
-      s = a * a + b * b;
-    }
-    const double scale = 2.0 * std::sqrt(1.0 - s) * kick * r;
-    const Vec3 dv{a * scale, b * scale, (1.0 - 2.0 * s) * kick * r};
-    p.vx[i] += dv.x;
-    p.vy[i] += dv.y;
-    p.vz[i] += dv.z;
-    added += dv;
-  }
+  for (std::size_t i = 0; i < n; ++i) added += Vec3{dvx[i], dvy[i], dvz[i]};
   const Vec3 mean = added * (1.0 / static_cast<double>(n));
-  double after = 0.0;
+  double kick2 = 0.0;
   for (std::size_t i = 0; i < n; ++i) {
-    p.vx[i] -= mean.x;
-    p.vy[i] -= mean.y;
-    p.vz[i] -= mean.z;
-    after += p.vx[i] * p.vx[i] + p.vy[i] * p.vy[i] + p.vz[i] * p.vz[i];
+    dvx[i] -= mean.x;
+    dvy[i] -= mean.y;
+    dvz[i] -= mean.z;
+    kick2 += dvx[i] * dvx[i] + dvy[i] * dvy[i] + dvz[i] * dvz[i];
   }
-  if (tuning_) window_input_ += 0.5 * system.mass * after - kinetic_energy;
+  if (tuning_) window_input_ += 0.5 * system.mass * kick2;
+}
+
+const VelocityKicks* RandomAccelerationDriver::velocity_kicks(const System& system, double dt, double kinetic_energy) {
+  draw_kicks(system, dt, kinetic_energy);
+  return &kicks_;
+}
+
+void RandomAccelerationDriver::apply(System& system, double dt, double kinetic_energy) {
+  draw_kicks(system, dt, kinetic_energy);
+  auto& p = system.particles;
+  for (std::size_t i = 0; i < system.size(); ++i) {
+    p.vx[i] += kicks_.dvx[i];
+    p.vy[i] += kicks_.dvy[i];
+    p.vz[i] += kicks_.dvz[i];
+  }
 }
 
 // Energy balance over a window: the kicks put in a known energy, the change of E_k is

@@ -1,10 +1,12 @@
 // Random acceleration (eq 26): every step each particle gets v += a R u dt with R
-// uniform in (-1, 1) and u a random unit vector; the total momentum the kicks add is
-// removed. The paper does not say how a is chosen. If no amplitude is given, it is
-// tuned during equilibration from the energy balance of windows of tune_window steps
-// (the input scales as a^2, the collisional loss as T^(3/2)), with damped later
-// updates, and the geometric mean of the second half of the updates held fixed while
-// measuring.
+// uniform in [-1, 1) and u a random unit vector; the total momentum the kicks add is
+// removed. The kicks do not depend on the velocities, so the soft engine takes them
+// from velocity_kicks() and adds them in its next pass over the particles.
+//
+// The paper does not say how a is chosen. If no amplitude is given, it is tuned during
+// equilibration from the energy balance of windows of tune_window steps (the input
+// scales as a^2, the collisional loss as T^(3/2)), with damped later updates, and the
+// geometric mean of the second half of the updates held fixed while measuring.
 #pragma once
 
 #include <cstdint>
@@ -29,6 +31,7 @@ class RandomAccelerationDriver final : public Driver {
   explicit RandomAccelerationDriver(const RandomAccelerationSettings& settings);
 
   void apply(System& system, double dt, double kinetic_energy) override;
+  const VelocityKicks* velocity_kicks(const System& system, double dt, double kinetic_energy) override;
   void end_equilibration() override;
   [[nodiscard]] nlohmann::json describe() const override;
   void save_state(CheckpointWriter& out) const override;
@@ -37,6 +40,10 @@ class RandomAccelerationDriver final : public Driver {
 
  private:
   void tune(std::size_t n, double kinetic_energy);
+  // Draws this step's kicks into kicks_ (momentum removed) and, while tuning, counts
+  // their energy, m/2 sum |dv|^2, as the input (the cross term m sum v . dv has zero
+  // mean: the kicks do not depend on v).
+  void draw_kicks(const System& system, double dt, double kinetic_energy);
 
  private:
   RandomAccelerationSettings settings_;
@@ -49,6 +56,9 @@ class RandomAccelerationDriver final : public Driver {
   std::vector<double> log_amplitudes_;  // after each tuning update
   double window_input_ = 0.0;           // energy the kicks added in this window
   double window_start_energy_ = 0.0;
+  VelocityKicks kicks_;
+  // Scratch of draw_kicks: accepted points of the unit disc, with room for one batch more.
+  std::vector<double> disc_a_, disc_b_, disc_s_;
 };
 
 }  // namespace enskog

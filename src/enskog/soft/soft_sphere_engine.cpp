@@ -23,9 +23,11 @@ struct ForceArrays {
   const double* __restrict fz;
 };
 
-// v = s (v + hp F) + h F;  x += dt v.  Returns 1 if a particle is now farther than
-// sqrt(limit2) from its position at the last list build.
-[[gnu::noinline]] int kick_drift(std::size_t begin, std::size_t end, VelocityArrays v, ForceArrays f,
+// v = s (v + hp F) + dv + h F;  x += dt v (dv: a driver's kicks, only where Kicked).
+// Returns 1 if a particle is now farther than sqrt(limit2) from its position at the last
+// list build.
+template <bool Kicked>
+[[gnu::noinline]] int kick_drift(std::size_t begin, std::size_t end, VelocityArrays v, ForceArrays f, ForceArrays kick,
                                  double* __restrict x, double* __restrict y, double* __restrict z,
                                  const double* __restrict x0, const double* __restrict y0, const double* __restrict z0,
                                  double hp, double scale, double h, double dt, double limit2) {
@@ -35,11 +37,22 @@ struct ForceArrays {
   const double* __restrict fx = f.fx;
   const double* __restrict fy = f.fy;
   const double* __restrict fz = f.fz;
+  const double* __restrict dvx = kick.fx;
+  const double* __restrict dvy = kick.fy;
+  const double* __restrict dvz = kick.fz;
   std::int64_t flag = 0;  // as wide as a double, so the vectoriser can pair them
   for (std::size_t i = begin; i < end; ++i) {
-    const double vxi = (vx[i] + hp * fx[i]) * scale + h * fx[i];
-    const double vyi = (vy[i] + hp * fy[i]) * scale + h * fy[i];
-    const double vzi = (vz[i] + hp * fz[i]) * scale + h * fz[i];
+    double vxi = (vx[i] + hp * fx[i]) * scale;
+    double vyi = (vy[i] + hp * fy[i]) * scale;
+    double vzi = (vz[i] + hp * fz[i]) * scale;
+    if constexpr (Kicked) {
+      vxi += dvx[i];
+      vyi += dvy[i];
+      vzi += dvz[i];
+    }
+    vxi += h * fx[i];
+    vyi += h * fy[i];
+    vzi += h * fz[i];
     vx[i] = vxi;
     vy[i] = vyi;
     vz[i] = vzi;
@@ -55,6 +68,16 @@ struct ForceArrays {
     flag |= static_cast<std::int64_t>(dx * dx + dy * dy + dz * dz > limit2);
   }
   return flag != 0 ? 1 : 0;
+}
+
+// v = s (v + h F) + dv.
+[[gnu::noinline]] void kick_scale_kick(std::size_t begin, std::size_t end, VelocityArrays v, ForceArrays f,
+                                       ForceArrays kick, double h, double scale) {
+  for (std::size_t i = begin; i < end; ++i) {
+    v.vx[i] = (v.vx[i] + h * f.fx[i]) * scale + kick.fx[i];
+    v.vy[i] = (v.vy[i] + h * f.fy[i]) * scale + kick.fy[i];
+    v.vz[i] = (v.vz[i] + h * f.fz[i]) * scale + kick.fz[i];
+  }
 }
 
 // v = s (v + h F).
@@ -116,10 +139,16 @@ void SoftSphereEngine::half_kick_and_drift() {
   double* x = p.x.data();
   double* y = p.y.data();
   double* z = p.z.data();
+  const bool kicked = pending_kicks_ != nullptr;
+  const ForceArrays kick =
+      kicked ? ForceArrays{pending_kicks_->dvx.data(), pending_kicks_->dvy.data(), pending_kicks_->dvz.data()}
+             : f;  // not read
   for_each_chunk(p.size(), settings_.threads, [&](std::size_t begin, std::size_t end, int k) {
     moved_far[static_cast<std::size_t>(k)] =
-        kick_drift(begin, end, v, f, x, y, z, x0, y0, z0, hp, scale, h, dt, limit2);
+        kicked ? kick_drift<true>(begin, end, v, f, kick, x, y, z, x0, y0, z0, hp, scale, h, dt, limit2)
+               : kick_drift<false>(begin, end, v, f, kick, x, y, z, x0, y0, z0, hp, scale, h, dt, limit2);
   });
+  pending_kicks_ = nullptr;
   kick_pending_ = false;
   pending_scale_ = 1.0;
   needs_rebuild_ = false;
@@ -145,6 +174,10 @@ void SoftSphereEngine::drive() {
     pending_scale_ = *scale;
     return;
   }
+  if (const VelocityKicks* kicks = driver_.velocity_kicks(system_, settings_.dt, kinetic_energy_)) {
+    pending_kicks_ = kicks;
+    return;
+  }
   synchronize();
   driver_.apply(system_, settings_.dt, kinetic_energy_);
 }
@@ -156,8 +189,16 @@ void SoftSphereEngine::synchronize() {
   const double scale = pending_scale_;
   const VelocityArrays v{p.vx.data(), p.vy.data(), p.vz.data()};
   const ForceArrays f{p.fx.data(), p.fy.data(), p.fz.data()};
-  for_each_chunk(p.size(), settings_.threads,
-                 [&](std::size_t begin, std::size_t end, int /*k*/) { kick_scale(begin, end, v, f, h, scale); });
+  if (pending_kicks_ != nullptr) {
+    const ForceArrays kick{pending_kicks_->dvx.data(), pending_kicks_->dvy.data(), pending_kicks_->dvz.data()};
+    for_each_chunk(p.size(), settings_.threads, [&](std::size_t begin, std::size_t end, int /*k*/) {
+      kick_scale_kick(begin, end, v, f, kick, h, scale);
+    });
+  } else {
+    for_each_chunk(p.size(), settings_.threads,
+                   [&](std::size_t begin, std::size_t end, int /*k*/) { kick_scale(begin, end, v, f, h, scale); });
+  }
+  pending_kicks_ = nullptr;
   kick_pending_ = false;
   pending_scale_ = 1.0;
 }
@@ -180,6 +221,7 @@ void SoftSphereEngine::restore_state(CheckpointReader& in) {
   in.get(steps_);
   kick_pending_ = false;  // advance() always ends synchronised
   pending_scale_ = 1.0;
+  pending_kicks_ = nullptr;
 }
 
 }  // namespace enskog

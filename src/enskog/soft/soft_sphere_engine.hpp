@@ -2,12 +2,12 @@
 // Verlet neighbour list and a driver. one_step() reads as the list of what happens in
 // one time step; ARCHITECTURE.md describes the data flow.
 //
-// To save passes over memory, the second half kick and a driver that only rescales are
-// not written back at once: they stay pending and are folded into the next step's
-// drift loop, which then does v = s (v + h F) + h F in one go (bit-identical to doing
-// the three updates in turn). advance(k) runs k steps that way and leaves the
-// velocities synchronised at the end, as does step(); between calls the state is
-// always a plain velocity-Verlet state.
+// To save passes over memory, the second half kick and a driver that only rescales or
+// only adds kicks are not written back at once: they stay pending and are folded into
+// the next step's drift loop, which then does v = s (v + h F) + dv + h F in one go
+// (bit-identical to doing the updates in turn where there are no kicks). advance(k) runs k steps that way and leaves
+// the velocities synchronised at the end, as does step(); between calls the state is always a plain velocity-Verlet
+// state.
 #pragma once
 
 #include <cstdint>
@@ -63,10 +63,11 @@ class SoftSphereEngine {
   PairForces forces_;
   PairSums pair_sums_;
   double kinetic_energy_ = 0.0;
-  bool needs_rebuild_ = false;    // set by the drift loop
-  bool kick_pending_ = false;     // v lacks the second half kick h F ...
-  double pending_scale_ = 1.0;    // ... and then the driver's factor
-  std::vector<int> chunk_flags_;  // one per thread: did any of its particles move far
+  bool needs_rebuild_ = false;                    // set by the drift loop
+  bool kick_pending_ = false;                     // v lacks the second half kick h F ...
+  double pending_scale_ = 1.0;                    // ... and then the driver's factor
+  const VelocityKicks* pending_kicks_ = nullptr;  // ... and then the driver's kicks
+  std::vector<int> chunk_flags_;                  // one per thread: did any of its particles move far
   std::uint64_t steps_ = 0;
 };
 

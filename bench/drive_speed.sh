@@ -1,0 +1,44 @@
+#!/usr/bin/env bash
+# What the random-acceleration driver costs: enskog's soft engine on the paper's system
+# (phi = 0.54, e = 0.9, K = 7e4, dt = 1e-4, T = 1, FCC start) driven once by rescaling
+# and once by random acceleration (eq 26, amplitude tuned during equilibration), side by
+# side on one core, alternating. Prints the best particle-steps/s of each driver over
+# REPEATS runs (default 3), their ratio, and the median of the paired ratios; the
+# measured mean T of the random-acceleration runs is printed beside, since a cheaper
+# driver must still hold the target.
+# usage: [REPEATS=3] [PIN_CPU=k] bench/drive_speed.sh [N ...]   (default: 500 32000)
+set -euo pipefail
+here=$(cd "$(dirname "$0")" && pwd)
+root=$(cd "$here/.." && pwd)
+enskog=${ENSKOG:-$root/build/release/enskog}
+[[ -x $enskog ]] || { echo "build enskog first: cmake --preset release && cmake --build --preset release" >&2; exit 1; }
+# shellcheck source=pin_cpu.sh
+source "$here/pin_cpu.sh"
+sizes=("$@")
+((${#sizes[@]})) || sizes=(500 32000)
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+field() { python3 -c "import json, sys; d = json.load(open(sys.argv[1])); print(eval(sys.argv[2]))" "$@"; }
+printf "%8s %14s %14s %7s %13s %9s\n" N rescale random_accel ratio median_ratio T_random
+for n in "${sizes[@]}"; do
+  # Equilibration long enough for the amplitude's tuning windows (2000 steps each).
+  if ((n <= 4000)); then neq=20000 nprod=100000; else neq=10000 nprod=5000; fi
+  rate() {
+    "${pin[@]}" "$enskog" run "$root/examples/paper_dense_inelastic.toml" --out "$work/$1_$n" --force --quiet \
+      --set system.n_particles="$n" --set drive.kind="\"$1\"" --set run.equilibration_steps="$neq" \
+      --set run.steps="$nprod" --set measure.histogram_times=[] --set measure.rdf_every=0 >/dev/null
+    field "$work/$1_$n/summary.json" 'd["performance"]["particle_steps_per_second"]'
+  }
+  best_r=0 best_a=0 ratios=()
+  for ((k = 0; k < ${REPEATS:-3}; k++)); do
+    r=$(rate rescale)
+    a=$(rate random_acceleration)
+    ratios+=("$(awk -v a="$a" -v r="$r" 'BEGIN { print a / r }')")
+    best_r=$(awk -v x="$best_r" -v y="$r" 'BEGIN { print (y > x) ? y : x }')
+    best_a=$(awk -v x="$best_a" -v y="$a" 'BEGIN { print (y > x) ? y : x }')
+  done
+  median=$(printf "%s\n" "${ratios[@]}" | sort -g | awk '{ v[NR] = $1 } END { print (NR % 2) ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2 }')
+  t_random=$(field "$work/random_acceleration_$n/summary.json" 'd["T"]["mean"]')
+  printf "%8s %14.4g %14.4g %7.2f %13.2f %9.4f\n" "$n" "$best_r" "$best_a" \
+    "$(awk -v a="$best_a" -v r="$best_r" 'BEGIN { print a / r }')" "$median" "$t_random"
+done

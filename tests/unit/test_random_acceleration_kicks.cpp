@@ -1,0 +1,112 @@
+// The random-acceleration kicks (eq 26) dv = a dt R u keep their law: R uniform in
+// [-1, 1) and u uniform on the unit sphere, independent, checked by their moments; their
+// sum is zero; and the soft engine, which adds them in its next drift pass, moves the
+// particles as applying them to synchronised velocities does.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "enskog/app/run_simulation.hpp"
+#include "enskog/drive/random_acceleration_driver.hpp"
+#include "enskog/init/initial_state.hpp"
+#include "enskog/soft/soft_sphere_engine.hpp"
+
+namespace enskog {
+namespace {
+
+TEST(RandomAccelerationKicks, MomentsOfUniformRAndUniformDirection) {
+  System s = make_positions("fcc", 4000, 0.3, 2.0, 1);
+  RandomAccelerationSettings settings;
+  settings.amplitude = 1.0;
+  settings.seed = 17;
+  RandomAccelerationDriver driver(settings);
+  // Moments of R u with R uniform in [-1, 1) and u uniform on the sphere:
+  // <x^2> = <R^2><u_x^2> = 1/9, <|v|^2> = <R^2> = 1/3, <|v|^4> = 1/5, <|v|> = 1/2,
+  // <u_z^2> = 1/3 and <u_z^4> = 1/5 (u_z uniform in [-1, 1]), <x y> = <x z> = 0, and
+  // <R u_z^3 |R|^-1 ...> odd moments 0.
+  double x2 = 0, y2 = 0, z2 = 0, r2 = 0, r4 = 0, r1 = 0, uz2 = 0, uz4 = 0, xy = 0, xz = 0, z1 = 0, z3 = 0;
+  double samples = 0;
+  for (int step = 0; step < 250; ++step) {
+    const VelocityKicks* kicks = driver.velocity_kicks(s, 1.0, 1.0);
+    ASSERT_NE(kicks, nullptr);
+    double sum_x = 0, sum_y = 0, sum_z = 0;
+    for (std::size_t i = 0; i < s.size(); ++i) {
+      const double x = kicks->dvx[i], y = kicks->dvy[i], z = kicks->dvz[i];
+      sum_x += x;
+      sum_y += y;
+      sum_z += z;
+      const double q = x * x + y * y + z * z;
+      x2 += x * x;
+      y2 += y * y;
+      z2 += z * z;
+      r2 += q;
+      r4 += q * q;
+      r1 += std::sqrt(q);
+      const double uz = z / std::sqrt(q);
+      uz2 += uz * uz;
+      uz4 += uz * uz * uz * uz;
+      xy += x * y;
+      xz += x * z;
+      z1 += z;
+      z3 += z * z * z;
+      samples += 1;
+    }
+    EXPECT_LT(std::abs(sum_x) + std::abs(sum_y) + std::abs(sum_z), 1e-12);  // no momentum added
+  }
+  // 1e6 samples: the standard error of each second moment is about 2e-4 of it or less;
+  // the bounds are about 5 of them. The momentum removal lowers second moments by 1/N.
+  const double n = samples;
+  EXPECT_NEAR(x2 / n, 1.0 / 9.0, 0.002);
+  EXPECT_NEAR(y2 / n, 1.0 / 9.0, 0.002);
+  EXPECT_NEAR(z2 / n, 1.0 / 9.0, 0.002);
+  EXPECT_NEAR(r2 / n, 1.0 / 3.0, 0.002);
+  EXPECT_NEAR(r4 / n, 1.0 / 5.0, 0.002);
+  EXPECT_NEAR(r1 / n, 0.5, 0.002);
+  EXPECT_NEAR(uz2 / n, 1.0 / 3.0, 0.002);
+  EXPECT_NEAR(uz4 / n, 1.0 / 5.0, 0.002);
+  EXPECT_NEAR(xy / n, 0.0, 0.001);
+  EXPECT_NEAR(xz / n, 0.0, 0.001);
+  EXPECT_NEAR(z1 / n, 0.0, 0.001);
+  EXPECT_NEAR(z3 / n, 0.0, 0.001);
+}
+
+// The same driver, but through apply() on synchronised velocities every step.
+class ApplyOnly final : public Driver {
+ public:
+  explicit ApplyOnly(const RandomAccelerationSettings& settings) : inner_(settings) {}
+  void apply(System& system, double dt, double kinetic_energy) override { inner_.apply(system, dt, kinetic_energy); }
+  [[nodiscard]] nlohmann::json describe() const override { return inner_.describe(); }
+
+ private:
+  RandomAccelerationDriver inner_;
+};
+
+TEST(RandomAccelerationKicks, SoftEngineFoldsThemIntoTheDriftAsApplyingThemDoes) {
+  System a = make_positions("fcc", 500, 0.5, 2.0, 2);
+  assign_maxwell_velocities(a, 1.0, 2);
+  System b = a;
+  ContactSettings contact;
+  contact.restitution = 0.9;
+  RandomAccelerationSettings settings;
+  settings.amplitude = 20.0;
+  settings.seed = 5;
+  RandomAccelerationDriver folded(settings);
+  ApplyOnly applied(settings);
+  SoftSphereEngine fa(a, make_contact_law(contact, a.mass, a.diameter), SoftEngineSettings{}, folded);
+  SoftSphereEngine fb(b, make_contact_law(contact, b.mass, b.diameter), SoftEngineSettings{}, applied);
+  fa.advance(300);
+  fb.advance(300);
+  ASSERT_EQ(a.size(), b.size());
+  double worst = 0.0;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    worst = std::max({worst, std::abs(a.particles.vx[i] - b.particles.vx[i]),
+                      std::abs(a.particles.vy[i] - b.particles.vy[i]), std::abs(a.particles.vz[i] - b.particles.vz[i]),
+                      std::abs(a.particles.x[i] - b.particles.x[i])});
+  }
+  // The same kicks in another order of additions: round-off only.
+  EXPECT_LT(worst, 1e-10);
+  EXPECT_GT(temperature(a), 0.0);
+}
+
+}  // namespace
+}  // namespace enskog
