@@ -5,14 +5,36 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <vector>
 
 #include "enskog/app/run_simulation.hpp"
+#include "enskog/core/rng_lanes.hpp"
 #include "enskog/drive/random_acceleration_driver.hpp"
 #include "enskog/init/initial_state.hpp"
 #include "enskog/soft/soft_sphere_engine.hpp"
 
 namespace enskog {
 namespace {
+
+// The lanes the kicks are drawn from are pcg-cpp's own streams, interleaved.
+TEST(RandomAccelerationKicks, RandomBitsAreFourPcg32StreamsInTurn) {
+  RngLanes lanes = make_rng_lanes(7, RngStream::driver);
+  std::vector<std::uint32_t> bits(4000);
+  fill_random_bits(lanes, bits.data(), bits.size());
+  for (std::size_t k = 0; k < rng_lane_count; ++k) {
+    pcg32 reference(7, rng_lane_stream_id(RngStream::driver, k));
+    for (std::size_t b = 0; b < bits.size(); b += rng_lane_count) ASSERT_EQ(bits[b + k], reference()) << k << " " << b;
+  }
+  // The state round-trips through its text, and a damaged text is refused.
+  RngLanes copy = make_rng_lanes(1, RngStream::driver);
+  ASSERT_TRUE(set_rng_lanes_state(copy, rng_lanes_state(lanes)));
+  std::vector<std::uint32_t> a(8), b(8);
+  fill_random_bits(lanes, a.data(), a.size());
+  fill_random_bits(copy, b.data(), b.size());
+  EXPECT_EQ(a, b);
+  EXPECT_FALSE(set_rng_lanes_state(copy, "1 2 3\n"));
+  EXPECT_NE(rng_lane_stream_id(RngStream::driver, 0), static_cast<std::uint64_t>(RngStream::positions));
+}
 
 TEST(RandomAccelerationKicks, MomentsOfUniformRAndUniformDirection) {
   System s = make_positions("fcc", 4000, 0.3, 2.0, 1);

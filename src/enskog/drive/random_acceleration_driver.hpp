@@ -13,7 +13,7 @@
 #include <optional>
 #include <vector>
 
-#include "enskog/core/rng.hpp"
+#include "enskog/core/rng_lanes.hpp"
 #include "enskog/drive/driver.hpp"
 
 namespace enskog {
@@ -49,7 +49,7 @@ class RandomAccelerationDriver final : public Driver {
   RandomAccelerationSettings settings_;
   double amplitude_;
   bool tuning_;
-  Rng rng_;
+  RngLanes rng_;
   double window_sum_ = 0.0;
   std::uint64_t window_steps_ = 0;
   std::uint64_t updates_ = 0;
@@ -57,7 +57,10 @@ class RandomAccelerationDriver final : public Driver {
   double window_input_ = 0.0;           // energy the kicks added in this window
   double window_start_energy_ = 0.0;
   VelocityKicks kicks_;
-  // Scratch of draw_kicks: accepted points of the unit disc, with room for one batch more.
+  // Scratch of draw_kicks: the random words of a step, the candidates from the square,
+  // and the accepted points of the unit disc (with room for one batch of candidates more).
+  std::vector<std::uint32_t> bits_;
+  std::vector<double> square_x_, square_y_, square_s_;
   std::vector<double> disc_a_, disc_b_, disc_s_;
 };
 
