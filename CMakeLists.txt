@@ -84,7 +84,7 @@ if(ENSKOG_BUILD_PYTHON)
   add_subdirectory(python)
 endif()
 
-# cmake --install: bin/enskog, lib/libenskog.a, include/enskog/, and the package config
+# cmake --install: bin/enskog, lib/libenskog.a and libenskog_reproduce.a, include/enskog/, and the package config
 # that makes find_package(enskog) work (tests/install/ builds a consumer against it).
 include(CMakePackageConfigHelpers)
 install(EXPORT enskogTargets NAMESPACE enskog:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/enskog)

@@ -76,6 +76,11 @@ Action add_run_command(CLI::App& app) {
     if (resuming && args->config.empty() && !args->overrides.empty()) {
       throw Error("--set with --resume needs the config file as well (and must match the checkpoint)");
     }
+    if (resuming && !std::filesystem::exists(std::filesystem::path(args->resume) / checkpoint_file_name) &&
+        !std::filesystem::exists(std::filesystem::path(args->resume) / "config.toml")) {
+      throw Error("cannot resume: no checkpoint and no config.toml in '" + args->resume +
+                  "' (is it a run's output directory?)");
+    }
     // Resuming without CONFIG: the directory's config.toml (else the checkpoint's own);
     // either way it must match the checkpoint's.
     const auto dir_config = std::filesystem::path(args->resume) / "config.toml";

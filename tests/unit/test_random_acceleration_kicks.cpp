@@ -75,8 +75,8 @@ TEST(RandomAccelerationKicks, MomentsOfUniformRAndUniformDirection) {
     }
     EXPECT_LT(std::abs(sum_x) + std::abs(sum_y) + std::abs(sum_z), 1e-12);  // no momentum added
   }
-  // 1e6 samples: the standard error of each second moment is about 2e-4 of it or less;
-  // the bounds are about 5 of them. The momentum removal lowers second moments by 1/N.
+  // 1e6 samples: the standard error of each moment is 1.2e-4 to 3e-4; every bound is at
+  // least 6 of them wide. The momentum removal lowers second moments by 1/N.
   const double n = samples;
   EXPECT_NEAR(x2 / n, 1.0 / 9.0, 0.002);
   EXPECT_NEAR(y2 / n, 1.0 / 9.0, 0.002);

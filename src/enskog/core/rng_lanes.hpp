@@ -16,7 +16,8 @@ namespace enskog {
 inline constexpr std::size_t rng_lane_count = 4;
 using RngLanes = std::array<Rng, rng_lane_count>;
 
-// Lane k draws pcg32(seed, 256 stream + k): disjoint from every single stream of RngStream.
+// Lane k draws pcg32(seed, 256 stream + k): a stream id of its own, apart from those of
+// RngStream (PCG's streams are distinct sequences).
 inline std::uint64_t rng_lane_stream_id(RngStream stream, std::size_t lane) {
   return 256U * static_cast<std::uint64_t>(stream) + lane;
 }

@@ -40,6 +40,10 @@ class Driver {
                                                             double /*kinetic_energy*/) {
     return nullptr;
   }
+  // Called by the engine once it has added the kicks of velocity_kicks to velocities v,
+  // with the sum over particles of v . dv (v before the kicks): with m/2 sum |dv|^2 it is
+  // the energy the kicks put in.
+  virtual void kicks_applied(const System& /*system*/, double /*velocity_dot_kick*/) {}
   // Called once when the measured part of the run begins (tuning drivers freeze here).
   virtual void end_equilibration() {}
   // Everything that changes during a run (a tuned amplitude, tuning sums, a random

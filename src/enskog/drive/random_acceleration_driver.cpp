@@ -94,7 +94,7 @@ void RandomAccelerationDriver::draw_kicks(const System& system, double dt, doubl
   // (and more rarely at larger n); more are drawn where they are.
   const std::size_t pairs = n + n / 3 + 32;
   const std::size_t words = round_up_to_lanes(n + 2 * pairs);
-  if (bits_.size() < words) {
+  if (bits_.size() != words || kicks_.dvx.size() != n) {
     bits_.resize(words);
     disc_a_.resize(n + pairs);
     disc_b_.resize(n + pairs);
@@ -138,14 +138,21 @@ const VelocityKicks* RandomAccelerationDriver::velocity_kicks(const System& syst
   return &kicks_;
 }
 
+void RandomAccelerationDriver::kicks_applied(const System& system, double velocity_dot_kick) {
+  if (tuning_) window_input_ += system.mass * velocity_dot_kick;
+}
+
 void RandomAccelerationDriver::apply(System& system, double dt, double kinetic_energy) {
   draw_kicks(system, dt, kinetic_energy);
   auto& p = system.particles;
+  double dot = 0.0;
   for (std::size_t i = 0; i < system.size(); ++i) {
+    dot += p.vx[i] * kicks_.dvx[i] + p.vy[i] * kicks_.dvy[i] + p.vz[i] * kicks_.dvz[i];
     p.vx[i] += kicks_.dvx[i];
     p.vy[i] += kicks_.dvy[i];
     p.vz[i] += kicks_.dvz[i];
   }
+  kicks_applied(system, dot);
 }
 
 // Energy balance over a window: the kicks put in a known energy, the change of E_k is

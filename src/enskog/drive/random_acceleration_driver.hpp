@@ -32,6 +32,7 @@ class RandomAccelerationDriver final : public Driver {
 
   void apply(System& system, double dt, double kinetic_energy) override;
   const VelocityKicks* velocity_kicks(const System& system, double dt, double kinetic_energy) override;
+  void kicks_applied(const System& system, double velocity_dot_kick) override;
   void end_equilibration() override;
   [[nodiscard]] nlohmann::json describe() const override;
   void save_state(CheckpointWriter& out) const override;
@@ -41,8 +42,9 @@ class RandomAccelerationDriver final : public Driver {
  private:
   void tune(std::size_t n, double kinetic_energy);
   // Draws this step's kicks into kicks_ (momentum removed) and, while tuning, counts
-  // their energy, m/2 sum |dv|^2, as the input (the cross term m sum v . dv has zero
-  // mean: the kicks do not depend on v).
+  // their own energy, m/2 sum |dv|^2, into the input; kicks_applied adds the cross term
+  // m sum v . dv once the kicks are added (its mean is zero, but not its noise, which
+  // would blur the energy balance the tuning reads).
   void draw_kicks(const System& system, double dt, double kinetic_energy);
 
  private:

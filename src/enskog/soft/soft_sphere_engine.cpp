@@ -26,11 +26,13 @@ struct ForceArrays {
 // v = s (v + hp F) + dv + h F;  x += dt v (dv: a driver's kicks, only where Kicked).
 // Returns 1 if a particle is now farther than sqrt(limit2) from its position at the last
 // list build.
+// Where Kicked, *work gets the sum of v . dv with v before the kicks (for the driver's
+// energy account).
 template <bool Kicked>
 [[gnu::noinline]] int kick_drift(std::size_t begin, std::size_t end, VelocityArrays v, ForceArrays f, ForceArrays kick,
                                  double* __restrict x, double* __restrict y, double* __restrict z,
                                  const double* __restrict x0, const double* __restrict y0, const double* __restrict z0,
-                                 double hp, double scale, double h, double dt, double limit2) {
+                                 double hp, double scale, double h, double dt, double limit2, double* work) {
   double* __restrict vx = v.vx;
   double* __restrict vy = v.vy;
   double* __restrict vz = v.vz;
@@ -41,11 +43,14 @@ template <bool Kicked>
   const double* __restrict dvy = kick.fy;
   const double* __restrict dvz = kick.fz;
   std::int64_t flag = 0;  // as wide as a double, so the vectoriser can pair them
+  double dot = 0.0;
+#pragma omp simd reduction(| : flag) reduction(+ : dot)
   for (std::size_t i = begin; i < end; ++i) {
     double vxi = (vx[i] + hp * fx[i]) * scale;
     double vyi = (vy[i] + hp * fy[i]) * scale;
     double vzi = (vz[i] + hp * fz[i]) * scale;
     if constexpr (Kicked) {
+      dot += vxi * dvx[i] + vyi * dvy[i] + vzi * dvz[i];
       vxi += dvx[i];
       vyi += dvy[i];
       vzi += dvz[i];
@@ -67,17 +72,25 @@ template <bool Kicked>
     const double dz = zi - z0[i];
     flag |= static_cast<std::int64_t>(dx * dx + dy * dy + dz * dz > limit2);
   }
+  if constexpr (Kicked) *work = dot;
   return flag != 0 ? 1 : 0;
 }
 
-// v = s (v + h F) + dv.
-[[gnu::noinline]] void kick_scale_kick(std::size_t begin, std::size_t end, VelocityArrays v, ForceArrays f,
-                                       ForceArrays kick, double h, double scale) {
+// v = s (v + h F) + dv; returns the sum of v . dv with v before the kicks.
+[[gnu::noinline]] double kick_scale_kick(std::size_t begin, std::size_t end, VelocityArrays v, ForceArrays f,
+                                         ForceArrays kick, double h, double scale) {
+  double dot = 0.0;
+#pragma omp simd reduction(+ : dot)
   for (std::size_t i = begin; i < end; ++i) {
-    v.vx[i] = (v.vx[i] + h * f.fx[i]) * scale + kick.fx[i];
-    v.vy[i] = (v.vy[i] + h * f.fy[i]) * scale + kick.fy[i];
-    v.vz[i] = (v.vz[i] + h * f.fz[i]) * scale + kick.fz[i];
+    const double vxi = (v.vx[i] + h * f.fx[i]) * scale;
+    const double vyi = (v.vy[i] + h * f.fy[i]) * scale;
+    const double vzi = (v.vz[i] + h * f.fz[i]) * scale;
+    dot += vxi * kick.fx[i] + vyi * kick.fy[i] + vzi * kick.fz[i];
+    v.vx[i] = vxi + kick.fx[i];
+    v.vy[i] = vyi + kick.fy[i];
+    v.vz[i] = vzi + kick.fz[i];
   }
+  return dot;
 }
 
 // v = s (v + h F).
@@ -100,7 +113,8 @@ SoftSphereEngine::SoftSphereEngine(System& system, const NormalContactLaw& law, 
       driver_(driver),
       neighbors_(law.range(), settings.skin, settings.sort_by_cell, settings.threads),
       forces_(settings.threads),
-      chunk_flags_(static_cast<std::size_t>(std::max(settings.threads, 1)), 0) {
+      chunk_flags_(static_cast<std::size_t>(std::max(settings.threads, 1)), 0),
+      chunk_work_(chunk_flags_.size(), 0.0) {
   neighbors_.build(system_);
   compute_forces();
 }
@@ -143,11 +157,14 @@ void SoftSphereEngine::half_kick_and_drift() {
   const ForceArrays kick =
       kicked ? ForceArrays{pending_kicks_->dvx.data(), pending_kicks_->dvy.data(), pending_kicks_->dvz.data()}
              : f;  // not read
+  auto& work = chunk_work_;
   for_each_chunk(p.size(), settings_.threads, [&](std::size_t begin, std::size_t end, int k) {
-    moved_far[static_cast<std::size_t>(k)] =
-        kicked ? kick_drift<true>(begin, end, v, f, kick, x, y, z, x0, y0, z0, hp, scale, h, dt, limit2)
-               : kick_drift<false>(begin, end, v, f, kick, x, y, z, x0, y0, z0, hp, scale, h, dt, limit2);
+    const auto c = static_cast<std::size_t>(k);
+    moved_far[c] =
+        kicked ? kick_drift<true>(begin, end, v, f, kick, x, y, z, x0, y0, z0, hp, scale, h, dt, limit2, &work[c])
+               : kick_drift<false>(begin, end, v, f, kick, x, y, z, x0, y0, z0, hp, scale, h, dt, limit2, nullptr);
   });
+  if (kicked) report_kick_work();
   pending_kicks_ = nullptr;
   kick_pending_ = false;
   pending_scale_ = 1.0;
@@ -191,9 +208,10 @@ void SoftSphereEngine::synchronize() {
   const ForceArrays f{p.fx.data(), p.fy.data(), p.fz.data()};
   if (pending_kicks_ != nullptr) {
     const ForceArrays kick{pending_kicks_->dvx.data(), pending_kicks_->dvy.data(), pending_kicks_->dvz.data()};
-    for_each_chunk(p.size(), settings_.threads, [&](std::size_t begin, std::size_t end, int /*k*/) {
-      kick_scale_kick(begin, end, v, f, kick, h, scale);
+    for_each_chunk(p.size(), settings_.threads, [&](std::size_t begin, std::size_t end, int k) {
+      chunk_work_[static_cast<std::size_t>(k)] = kick_scale_kick(begin, end, v, f, kick, h, scale);
     });
+    report_kick_work();
   } else {
     for_each_chunk(p.size(), settings_.threads,
                    [&](std::size_t begin, std::size_t end, int /*k*/) { kick_scale(begin, end, v, f, h, scale); });
@@ -201,6 +219,12 @@ void SoftSphereEngine::synchronize() {
   pending_kicks_ = nullptr;
   kick_pending_ = false;
   pending_scale_ = 1.0;
+}
+
+void SoftSphereEngine::report_kick_work() {
+  double sum = 0.0;
+  for (const double w : chunk_work_) sum += w;  // in chunk order: deterministic
+  driver_.kicks_applied(system_, sum);
 }
 
 void SoftSphereEngine::save_state(CheckpointWriter& out) const {

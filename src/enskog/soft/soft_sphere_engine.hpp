@@ -52,8 +52,9 @@ class SoftSphereEngine {
   void update_neighbors_if_needed();
   void compute_forces();
   void measure_half_kicked_energy();  // kinetic energy of v + h F, without storing it
-  void drive();                       // a pure rescale stays pending; others act now
-  void synchronize();                 // writes a pending kick and scale into v
+  void drive();                       // a pure rescale or pure kicks stay pending; others act now
+  void synchronize();                 // writes a pending kick, scale and kicks into v
+  void report_kick_work();            // hands the kicks' sum of v . dv to the driver
 
   System& system_;
   NormalContactLaw law_;
@@ -68,6 +69,7 @@ class SoftSphereEngine {
   double pending_scale_ = 1.0;                    // ... and then the driver's factor
   const VelocityKicks* pending_kicks_ = nullptr;  // ... and then the driver's kicks
   std::vector<int> chunk_flags_;                  // one per thread: did any of its particles move far
+  std::vector<double> chunk_work_;                // one per thread: sum of v . dv of the kicks it added
   std::uint64_t steps_ = 0;
 };
 
