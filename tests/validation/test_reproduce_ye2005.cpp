@@ -126,9 +126,21 @@ TEST_F(QuickReproduction, Fig4RatioFollowsOnePlusEOverTwo) {
   EXPECT_GE(checked, 8U);
 }
 
+// The crystal-like fraction at the end of a Fig 7 run, from its bond_order.csv.
+double final_crystal_fraction(const fs::path& run) {
+  const auto bond_order = read(run / "bond_order.csv");
+  const auto last_line = bond_order.substr(bond_order.rfind('\n', bond_order.size() - 2) + 1);
+  return std::stod(last_line.substr(last_line.find(',', last_line.find(',') + 1) + 1));
+}
+
 TEST_F(QuickReproduction, Figs5And7RescalingLeavesThePlateauRandomAccelerationHoldsIt) {
   // "Holds": y at the end within 10 % of its plateau; "leaves": rescaled dense systems
-  // lose more than half of y (the energy goes into a collective flow).
+  // lose more than half of y (the energy goes into a collective flow). A random packing
+  // (Fig 7) may crystallise while driven, as elastic ones from the same start do (Fig 7b
+  // below): one run is one trajectory, and whether it does changes with the random
+  // stream. A run that crystallised (more than half crystal-like at the end) must then
+  // end on the solid branch or above it, not collapse.
+  const enskog::testing::ReferenceTable solid("eos_solid_speedy.csv");
   for (const auto& [fig, phis] : std::vector<std::pair<std::string, std::vector<double>>>{
            {"fig05", {0.40, 0.45, 0.55, 0.60}}, {"fig07", {0.54, 0.60}}}) {
     auto data = read_series(dir_ / "data" / (fig + ".csv"));
@@ -137,7 +149,12 @@ TEST_F(QuickReproduction, Figs5And7RescalingLeavesThePlateauRandomAccelerationHo
       char name[64];
       std::snprintf(name, sizeof name, "random_acceleration_phi=%.2f", phi);
       const double plateau = window(data[name], 12.0, 48.0);
-      EXPECT_NEAR(window(data[name], 102.0, 120.0) / plateau, 1.0, 0.10) << fig << " " << name;
+      const double end = window(data[name], 102.0, 120.0);
+      if (fig == "fig07" && final_crystal_fraction(dir_ / "runs" / "points" / fig / name) > 0.5) {
+        EXPECT_GT(end, 0.9 * solid.lookup("phi", phi, "y")) << fig << " " << name << " crystallised";
+      } else {
+        EXPECT_NEAR(end / plateau, 1.0, 0.10) << fig << " " << name;
+      }
       std::snprintf(name, sizeof name, "rescale_phi=%.2f", phi);
       if (window(data[name], 102.0, 120.0) < 0.5 * window(data[name], 12.0, 48.0)) fell = true;
     }
@@ -149,7 +166,6 @@ TEST_F(QuickReproduction, Figs5And7RescalingLeavesThePlateauRandomAccelerationHo
   // errors (the spread between the starts). A run that crystallised (more than half of
   // it crystal-like at the end, from its bond_order.csv) must end on the solid branch or
   // above it, not collapse.
-  const enskog::testing::ReferenceTable solid("eos_solid_speedy.csv");
   auto fig7 = read_series(dir_ / "data" / "fig07.csv");
   for (const double phi : {0.54, 0.60}) {
     const auto amorphous_change = [&](const char* kind, double& err) {
@@ -162,9 +178,7 @@ TEST_F(QuickReproduction, Figs5And7RescalingLeavesThePlateauRandomAccelerationHo
           std::snprintf(name, sizeof name, "%s_phi=%.2f_seed=%d", kind, phi, seed);
         }
         EXPECT_FALSE(fig7[name].empty()) << name;
-        const auto bond_order = read(dir_ / "runs" / "points" / "fig07" / name / "bond_order.csv");
-        const auto last_line = bond_order.substr(bond_order.rfind('\n', bond_order.size() - 2) + 1);
-        const double crystal = std::stod(last_line.substr(last_line.find(',', last_line.find(',') + 1) + 1));
+        const double crystal = final_crystal_fraction(dir_ / "runs" / "points" / "fig07" / name);
         const double end = window(fig7[name], 102.0, 120.0);
         if (crystal > 0.5) {
           EXPECT_GT(end, 0.9 * solid.lookup("phi", phi, "y")) << name << " crystallised";
