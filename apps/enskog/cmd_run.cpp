@@ -26,20 +26,17 @@ struct RunArgs {
   bool quiet = false;
 };
 
-// A run killed before its first checkpoint (written after checkpoint.interval wall
-// seconds) left its config.toml and partial files but nothing to resume from: it starts
+// A run killed before its first checkpoint (written after run.checkpoint_seconds of wall
+// time) left its config.toml and partial files but nothing to resume from: it starts
 // again from that config, and says so. Returns true where DIR holds a checkpoint (resume
-// as usual). A finished run (summary.json) without a checkpoint is refused, since a new
-// run would overwrite its results.
+// as usual). The caller has refused a DIR with neither a checkpoint nor a config.toml. A
+// finished run (summary.json) without a checkpoint is refused, since a new run would
+// overwrite its results.
 bool restart_without_checkpoint(const std::filesystem::path& dir, const RunConfig& config, bool config_given) {
   namespace fs = std::filesystem;
   std::error_code ec;
   if (fs::exists(dir / checkpoint_file_name, ec)) return true;
   const fs::path dir_config = dir / "config.toml";
-  if (!fs::exists(dir_config, ec)) {
-    throw Error("cannot resume: no checkpoint " + (dir / checkpoint_file_name).string() + " and no " +
-                dir_config.string() + " (is '" + dir.string() + "' a run's output directory?)");
-  }
   if (fs::exists(dir / "summary.json", ec)) {
     throw Error("cannot resume: no checkpoint " + (dir / checkpoint_file_name).string() + ", and the run in '" +
                 dir.string() + "' has finished (summary.json); start a new run with --out elsewhere");
