@@ -263,8 +263,14 @@ TEST_F(QuickReproduction, Figs10To13CohesionChangesYSlightlyAndY3GrowsWithPhiAnd
     }
   }
   const auto closure = nlohmann::json::parse(read(dir_ / "closure.json"));
-  ASSERT_EQ(closure["closures"].size(), 2U);
+  // Two eq 32 fits (one per A) and the closures from contacts of degree 0, 1, 2, one of
+  // them recommended; every closure carries its reduced chi^2.
+  ASSERT_EQ(closure["closures"].size(), 5U);
+  int recommended = 0;
   for (const auto& c : closure["closures"]) {
+    EXPECT_TRUE(c.contains("reduced_chi_squared"));
+    recommended += c["recommended"].get<bool>() ? 1 : 0;
+    if (!c.contains("closure")) continue;
     ASSERT_EQ(c["closure"]["coefficients"].size(), 2U);
     for (const auto& err : c["closure"]["standard_errors"]) EXPECT_GT(err.get<double>(), 0.0);
     EXPECT_EQ(c["closure"]["powers"], nlohmann::json::array({3.0, 4.0}));
@@ -280,6 +286,7 @@ TEST_F(QuickReproduction, Figs10To13CohesionChangesYSlightlyAndY3GrowsWithPhiAnd
     EXPECT_EQ(c["temperature"], q["drive"]["temperature"]);
     EXPECT_EQ(c["n_particles"], q["system"]["n_particles"]);
   }
+  EXPECT_EQ(recommended, 1);
 }
 
 }  // namespace

@@ -6,8 +6,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
+#include "enskog/analysis/cohesion_closure.hpp"
 #include "enskog/analysis/power_fit.hpp"
+#include "enskog/contact/hamaker.hpp"
 #include "enskog/reproduce/ye2005_figures.hpp"
 #include "enskog/serial/csv_table.hpp"
 #include "enskog/theory/radial_distribution.hpp"
@@ -237,6 +240,8 @@ FigureReport figure_cohesion(const Context& c, int number, double hamaker, nlohm
   if (phi.size() > c.fit_powers.size()) {
     const auto fit = analysis::fit_powers(phi, y3, err, c.fit_powers);
     entry["closure"] = analysis::to_json(fit, "y3", "phi");
+    entry["reduced_chi_squared"] = entry["closure"]["reduced_chi_squared"];
+    entry["recommended"] = false;
     closure_text = analysis::form(fit, "y3", "phi") + ": ";
     for (std::size_t i = 0; i < fit.powers.size(); ++i) {
       closure_text += fmt::format("C{} = {:.4g} ± {:.2g} (scaled {:.2g}); ", fit.powers[i], fit.coefficients[i],
@@ -290,6 +295,78 @@ FigureReport figure_cohesion(const Context& c, int number, double hamaker, nlohm
   return r;
 }
 
+// The measured y3 of Fig. 11's cohesive runs up to phi_max, with the conditions of each
+// run (its config and its measured T), for the closure from contacts.
+std::vector<analysis::CohesionPoint> cohesion_points(const Context& c, double hamaker, double phi_max,
+                                                     analysis::CohesionMaterial& material) {
+  std::vector<analysis::CohesionPoint> points;
+  for (const double p : c.study.phis) {
+    const std::string name = fmt::format("fig11/A={:.0e}_phi={}", hamaker, p2(p));
+    const auto* point = c.results.find(name);
+    const auto e = c.results.get(name, "y_cohesive");
+    if (p > phi_max + 1e-12 || point == nullptr || !e.ok() || !point->summary.contains("parameters")) continue;
+    const auto& q = point->summary["parameters"]["contact"];
+    material.cohesion_range = q["cohesion_range"].get<double>();
+    material.length_factor = hamaker_length_factor(q["hamaker_convention"].get<std::string>());
+    analysis::CohesionPoint cp;
+    cp.phi = p;
+    cp.hamaker = q["hamaker"].get<double>();
+    cp.temperature = point->summary["T"]["mean"].get<double>();
+    cp.stiffness = q["stiffness"].get<double>();
+    cp.restitution = q["restitution"].get<double>();
+    cp.z0 = q["z0"].get<double>();
+    cp.y3 = e.mean;
+    cp.y3_err = std::max(e.err, 1e-6 * std::abs(e.mean) + 1e-300);
+    points.push_back(cp);
+  }
+  return points;
+}
+
+// Beyond the paper: y3 from the contacts and the tail of eq 28 (no fitted coefficient),
+// then with a fitted correction c0 + c1 phi + ... over the fluid (phi <= 0.45, below freezing,
+// where the Carnahan-Starling g0 holds). The recommended closure is the one of lowest
+// degree with chi^2/dof <= 2, else the one with the lowest chi^2/dof.
+Finding contact_closure(const Context& c, nlohmann::json& closures) {
+  constexpr double kFluidPhiMax = 0.45;  // below freezing (0.494): the fluid branch of g0
+  analysis::CohesionMaterial material;
+  std::vector<analysis::CohesionPoint> points;
+  for (const double hamaker : {3.0e-12, 3.0e-10})
+    for (const auto& p : cohesion_points(c, hamaker, kFluidPhiMax, material)) points.push_back(p);
+  std::string text = "measured / predicted y3 with no fitted coefficient: ";
+  for (const auto& p : points) {
+    const double predicted =
+        analysis::contact_model_y3(material, p.phi, p.hamaker, p.temperature, p.stiffness, p.z0, p.restitution);
+    text += fmt::format("A = {:.0e}, phi = {:.2f}: {:.3f} ± {:.3f}; ", p.hamaker, p.phi, p.y3 / predicted,
+                        p.y3_err / std::abs(predicted));
+  }
+  if (points.size() < 3) return {"beyond the paper: y3 from contacts", text + "(too few points)", Verdict::shown};
+  std::vector<nlohmann::json> entries;
+  int recommended = -1;
+  double best = std::numeric_limits<double>::infinity();
+  int best_index = 0;
+  for (int degree = 0; degree <= 2; ++degree) {
+    const auto closure = analysis::fit_cohesion_closure(points, degree, material);
+    nlohmann::json j = analysis::to_json(closure);
+    j["source"] = "enskog reproduce ye2005: Fig. 11's cohesive runs with phi <= 0.45";
+    entries.push_back(j);
+    const double chi = closure.fit.reduced_chi_squared;
+    if (recommended < 0 && chi <= 2.0) recommended = degree;
+    if (chi < best) best = chi, best_index = degree;
+    text += fmt::format("; degree {}: c = [", degree);
+    for (std::size_t k = 0; k < closure.coefficients.size(); ++k)
+      text += fmt::format("{}{:.4g} ± {:.2g}", k ? ", " : "", closure.coefficients[k], closure.fit.standard_errors[k]);
+    text += fmt::format("], chi2/dof = {:.3g}", chi);
+  }
+  if (recommended < 0) recommended = best_index;
+  for (int degree = 0; degree < static_cast<int>(entries.size()); ++degree) {
+    entries[degree]["recommended"] = degree == recommended;
+    closures.push_back(entries[degree]);
+  }
+  text += fmt::format("; recommended: degree {} (closure.json, `enskog export closure`)", recommended);
+  return {"beyond the paper: y3 from the contacts (omega t_c / 2 per particle) and the tail of eq 28", text,
+          Verdict::shown};
+}
+
 }  // namespace
 
 std::vector<FigureReport> figures_cohesion(const Context& c, nlohmann::json& closures) {
@@ -307,6 +384,7 @@ std::vector<FigureReport> figures_cohesion(const Context& c, nlohmann::json& clo
   }
   figures.back().findings.push_back({"|y3| grows with A (y3(A = 3e-10) / y3(A = 3e-12) at each phi)", text,
                                      grows ? Verdict::reproduced : Verdict::not_reproduced});
+  figures.back().findings.push_back(contact_closure(c, closures));
   return figures;
 }
 

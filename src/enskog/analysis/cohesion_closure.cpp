@@ -1,0 +1,153 @@
+#include "enskog/analysis/cohesion_closure.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "enskog/contact/spring_dashpot.hpp"
+#include "enskog/core/error.hpp"
+#include "enskog/theory/cohesive_virial.hpp"
+#include "enskog/theory/radial_distribution.hpp"
+
+namespace enskog::analysis {
+
+double CohesionMaterial::mass() const { return density * std::numbers::pi * diameter * diameter * diameter / 6.0; }
+
+double contact_model_y3(const CohesionMaterial& material, double phi, double hamaker, double temperature,
+                        double stiffness, double z0, double restitution) {
+  const double m = material.mass();
+  const double reduced_mass = 0.5 * m;
+  theory::CohesiveVirialInputs in;
+  in.phi = phi;
+  in.g0 = theory::carnahan_starling_g0(phi);
+  in.hamaker_length_over_12 = hamaker * material.length_factor * material.diameter / 12.0;
+  in.diameter = material.diameter;
+  in.mass = m;
+  in.temperature = temperature;
+  in.stiffness = stiffness;
+  in.contact_time = SpringDashpot::from_restitution(stiffness, restitution, reduced_mass).collision_time(reduced_mass);
+  in.inner_cutoff = z0;
+  in.outer_range = material.cohesion_range;
+  return theory::cohesive_virial_from_contacts(in);
+}
+
+namespace {
+
+double correction(std::span<const double> c, double phi) {
+  double sum = 0.0;
+  for (std::size_t k = c.size(); k-- > 0;) sum = sum * phi + c[k];  // Horner
+  return sum;
+}
+
+}  // namespace
+
+double CohesionClosure::y3(double phi, double hamaker, double temperature, double stiffness, double z0,
+                           double restitution) const {
+  return contact_model_y3(material, phi, hamaker, temperature, stiffness, z0, restitution) *
+         correction(coefficients, phi);
+}
+
+double CohesionClosure::solids_pressure(double phi, double temperature, double restitution, double hamaker,
+                                        double stiffness, double z0) const {
+  const double d = material.diameter;
+  const double n = phi / (std::numbers::pi * d * d * d / 6.0);
+  const double y_contact = theory::inelastic_y(phi, theory::carnahan_starling_g0(phi), restitution);
+  return n * temperature * (1.0 + y_contact + y3(phi, hamaker, temperature, stiffness, z0, restitution));
+}
+
+CohesionClosure fit_cohesion_closure(std::span<const CohesionPoint> points, int degree,
+                                     const CohesionMaterial& material) {
+  if (degree < 0 || static_cast<std::size_t>(degree) + 1 > points.size())
+    throw Error("closure.degree", std::to_string(degree),
+                fmt::format("must be in [0, {}] (the points less one)", static_cast<int>(points.size()) - 1));
+  std::vector<std::vector<double>> design;
+  std::vector<double> y, sigma;
+  CohesionClosure closure;
+  closure.material = material;
+  closure.phi_min = points.front().phi;
+  closure.phi_max = points.front().phi;
+  for (const CohesionPoint& p : points) {
+    const double base = contact_model_y3(material, p.phi, p.hamaker, p.temperature, p.stiffness, p.z0, p.restitution);
+    std::vector<double> row;
+    for (int k = 0; k <= degree; ++k) row.push_back(base * std::pow(p.phi, k));
+    design.push_back(std::move(row));
+    y.push_back(p.y3);
+    sigma.push_back(p.y3_err);
+    closure.phi_min = std::min(closure.phi_min, p.phi);
+    closure.phi_max = std::max(closure.phi_max, p.phi);
+    const double a = p.hamaker * material.length_factor * material.diameter / 12.0;
+    closure.w_max = std::max(closure.w_max, a / (p.z0 * p.temperature));
+    closure.s_max = std::max(closure.s_max, theory::contact_cohesion_number(a, p.z0, p.stiffness, p.temperature));
+  }
+  closure.fit = fit_linear(design, y, sigma, "closure.points");
+  closure.coefficients = closure.fit.coefficients;
+  return closure;
+}
+
+std::string cohesion_closure_formula() {
+  return "y3 = -(4 phi g0 a / (T Z0^2)) (t_c sqrt(T / (pi m)) B + 2 Z0 - Z0^2 / Z_max) sum_k c_k phi^k, "
+         "B = exp(2 w + s^2) erfc(-s), w = a / (Z0 T), s = a / (Z0^2 sqrt(2 K T)), "
+         "a = A L / 12 with L = d (paper) or d / 2 (derjaguin), g0 = (1 - phi/2) / (1 - phi)^3, "
+         "t_c = pi / sqrt(K / m_eff - eta^2 / (4 m_eff^2)), m_eff = m / 2, "
+         "eta = 2 sqrt(m_eff K) (-ln e) / sqrt(pi^2 + ln^2 e), m = rho_p pi d^3 / 6";
+}
+
+nlohmann::json to_json(const CohesionClosure& closure) {
+  nlohmann::json j = to_json(closure.fit);
+  j["name"] = kContactClosureForm;
+  j["form"] = cohesion_closure_formula();
+  j["coefficients"] = closure.coefficients;
+  j["material"] = {{"diameter", closure.material.diameter},
+                   {"density", closure.material.density},
+                   {"cohesion_range", closure.material.cohesion_range},
+                   {"length_factor", closure.material.length_factor}};
+  j["g0"] = "carnahan_starling";
+  j["validity"] = {{"phi", {closure.phi_min, closure.phi_max}}, {"w_max", closure.w_max}, {"s_max", closure.s_max}};
+  return j;
+}
+
+namespace {
+
+double number_at(const nlohmann::json& j, const std::string& key, const std::string& path) {
+  if (!j.contains(key) || !j.at(key).is_number())
+    throw Error(path + key, j.contains(key) ? j.at(key).dump() : "missing", "must be a number");
+  return j.at(key).get<double>();
+}
+
+}  // namespace
+
+CohesionClosure cohesion_closure_from_json(const nlohmann::json& entry) {
+  if (!entry.is_object() || entry.value("name", std::string()) != kContactClosureForm)
+    throw Error("closure.name", entry.is_object() ? entry.value("name", std::string("missing")) : entry.dump(),
+                fmt::format("must be \"{}\"", kContactClosureForm));
+  if (!entry.contains("coefficients") || !entry.at("coefficients").is_array() || entry.at("coefficients").empty())
+    throw Error("closure.coefficients", entry.value("coefficients", nlohmann::json()).dump(),
+                "must be a non-empty array of numbers");
+  CohesionClosure closure;
+  closure.coefficients.clear();
+  for (const auto& c : entry.at("coefficients")) {
+    if (!c.is_number()) throw Error("closure.coefficients", c.dump(), "must be a number");
+    closure.coefficients.push_back(c.get<double>());
+  }
+  if (!entry.contains("material")) throw Error("closure.material", "missing", "must be an object");
+  const nlohmann::json& m = entry.at("material");
+  closure.material.diameter = number_at(m, "diameter", "closure.material.");
+  closure.material.density = number_at(m, "density", "closure.material.");
+  closure.material.cohesion_range = number_at(m, "cohesion_range", "closure.material.");
+  closure.material.length_factor = number_at(m, "length_factor", "closure.material.");
+  if (entry.contains("reduced_chi_squared") && entry.at("reduced_chi_squared").is_number())
+    closure.fit.reduced_chi_squared = entry.at("reduced_chi_squared").get<double>();
+  if (entry.contains("validity")) {
+    const auto& v = entry.at("validity");
+    if (v.contains("phi") && v.at("phi").is_array() && v.at("phi").size() == 2) {
+      closure.phi_min = v.at("phi")[0].get<double>();
+      closure.phi_max = v.at("phi")[1].get<double>();
+    }
+    if (v.contains("w_max") && v.at("w_max").is_number()) closure.w_max = v.at("w_max").get<double>();
+    if (v.contains("s_max") && v.at("s_max").is_number()) closure.s_max = v.at("s_max").get<double>();
+  }
+  return closure;
+}
+
+}  // namespace enskog::analysis

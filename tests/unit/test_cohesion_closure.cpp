@@ -1,0 +1,150 @@
+// The cohesion closure from contacts (theory/cohesive_virial.hpp, analysis/
+// cohesion_closure.hpp): its closed form against a direct quadrature of eq 28 with the
+// pair distribution it assumes (g0 outside contact, g0 times the Boltzmann factor of the
+// overlap inside), the fit recovering known coefficients, the JSON round trip, and the
+// refusals.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "enskog/analysis/cohesion_closure.hpp"
+#include "enskog/contact/hamaker.hpp"
+#include "enskog/contact/spring_dashpot.hpp"
+#include "enskog/core/error.hpp"
+#include "enskog/theory/cohesive_virial.hpp"
+#include "enskog/theory/radial_distribution.hpp"
+
+namespace enskog {
+namespace {
+
+// y3 = (2 pi n / (3 T)) int r^3 F(r) g(r) dr by the midpoint rule on a fine grid, with
+// g = g0 for r > d and, in the overlap delta = d - r, the equilibrium pair density of a
+// linear spring under the saturated force, g0 exp(-(K delta^2 / 2 - F_s delta - 2 a / Z0) / T)
+// (for an elastic contact the collision count omega t_c / 2 equals this one).
+double quadrature_y3(double phi, double hamaker, double temperature, double stiffness, double z0, double range) {
+  const HamakerCohesion vdw{hamaker, 2.0, z0, range, 1.0};
+  const double d = vdw.diameter;
+  const double n = 6.0 * phi / (std::numbers::pi * d * d * d);
+  const double g0 = theory::carnahan_starling_g0(phi);
+  const double fs = vdw.ad12() / (z0 * z0);
+  double sum = 0.0;
+  // Overlaps out to where the Gaussian has died (10 widths beyond its peak).
+  const double peak = fs / stiffness;
+  const double width = std::sqrt(temperature / stiffness);
+  const double max_overlap = peak + 12.0 * width;
+  const int steps = 400000;
+  const double h = max_overlap / steps;
+  for (int i = 0; i < steps; ++i) {
+    const double delta = (i + 0.5) * h;
+    const double r = d - delta;
+    const double energy = 0.5 * stiffness * delta * delta - fs * delta - 2.0 * vdw.ad12() / z0;
+    sum += r * r * r * vdw.force(-delta) * g0 * std::exp(-energy / temperature) * h;
+  }
+  // The tail on a grid refined near Z0 (log-spaced in Z beyond it).
+  const int tail_steps = 200000;
+  for (int i = 0; i < tail_steps; ++i) {
+    const double z = z0 * (i + 0.5) / tail_steps;
+    sum += std::pow(d + z, 3) * vdw.force(z) * g0 * (z0 / tail_steps);
+  }
+  const double lo = std::log(z0);
+  const double hi = std::log(range);
+  for (int i = 0; i < tail_steps; ++i) {
+    const double u = lo + (hi - lo) * (i + 0.5) / tail_steps;
+    const double z = std::exp(u);
+    sum += std::pow(d + z, 3) * vdw.force(z) * g0 * z * (hi - lo) / tail_steps;
+  }
+  return 2.0 * std::numbers::pi * n / (3.0 * temperature) * sum;
+}
+
+analysis::CohesionMaterial paper_material() { return {}; }
+
+TEST(CohesiveVirial, ClosedFormAgreesWithTheQuadratureOfEq28) {
+  // From weak cohesion (the binding factor 1) to s = 1 (5 times as many contacts).
+  for (const double hamaker : {3e-10, 3e-8, 1.44e-7}) {
+    for (const double phi : {0.1, 0.4}) {
+      for (const double temperature : {0.5, 2.0}) {
+        const double closed = analysis::contact_model_y3(paper_material(), phi, hamaker, temperature, 7e4, 8e-6, 1.0);
+        const double direct = quadrature_y3(phi, hamaker, temperature, 7e4, 8e-6, 0.2);
+        // The closed form takes r^3 = d^3 across the overlap and the tail: O(overlap / d),
+        // 0.3 % to 1 % here.
+        EXPECT_NEAR(closed / direct, 1.0, 1.5e-2) << "A = " << hamaker << " phi = " << phi << " T = " << temperature;
+      }
+    }
+  }
+}
+
+TEST(CohesiveVirial, BindingFactorIsOneWithoutCohesionAndGrowsWithTheContactNumber) {
+  EXPECT_DOUBLE_EQ(theory::contact_binding_factor(0.0, 8e-6, 7e4, 1.0), 1.0);
+  const double a = 3e-8 * 2.0 / 12.0;
+  EXPECT_NEAR(theory::contact_cohesion_number(a, 8e-6, 7e4, 1.0), (a / 6.4e-11) / std::sqrt(1.4e5), 1e-12);
+  EXPECT_GT(theory::contact_binding_factor(2.0 * a, 8e-6, 7e4, 1.0), theory::contact_binding_factor(a, 8e-6, 7e4, 1.0));
+}
+
+TEST(CohesionClosure, FitRecoversTheCoefficientsOfSyntheticData) {
+  std::vector<analysis::CohesionPoint> points;
+  for (const double phi : {0.05, 0.1, 0.2, 0.3, 0.4, 0.45}) {
+    for (const double hamaker : {3e-10, 3e-8}) {
+      analysis::CohesionPoint p;
+      p.phi = phi;
+      p.hamaker = hamaker;
+      p.temperature = 1.0;
+      p.stiffness = 7e4;
+      p.restitution = 0.9;
+      const double base = analysis::contact_model_y3(paper_material(), phi, hamaker, 1.0, 7e4, 8e-6, 0.9);
+      p.y3 = base * (1.02 - 0.05 * phi);
+      p.y3_err = 1e-3 * std::abs(p.y3);
+      points.push_back(p);
+    }
+  }
+  const auto closure = analysis::fit_cohesion_closure(points, 1, paper_material());
+  ASSERT_EQ(closure.coefficients.size(), 2U);
+  EXPECT_NEAR(closure.coefficients[0], 1.02, 1e-9);
+  EXPECT_NEAR(closure.coefficients[1], -0.05, 1e-9);
+  EXPECT_LT(closure.fit.reduced_chi_squared, 1e-12);
+  EXPECT_DOUBLE_EQ(closure.phi_min, 0.05);
+  EXPECT_DOUBLE_EQ(closure.phi_max, 0.45);
+  EXPECT_GT(closure.s_max, 0.2);
+  EXPECT_NEAR(closure.y3(0.3, 3e-8, 1.0, 7e4, 8e-6, 0.9), points[7].y3, 1e-12 * std::abs(points[7].y3));
+  EXPECT_THROW(analysis::fit_cohesion_closure(points, -1, paper_material()), Error);
+  EXPECT_THROW(analysis::fit_cohesion_closure(std::span(points).first(2), 2, paper_material()), Error);
+}
+
+TEST(CohesionClosure, JsonRoundTripAndRefusals) {
+  analysis::CohesionClosure closure;
+  closure.coefficients = {0.99, 0.03};
+  closure.material.length_factor = hamaker_length_factor("derjaguin");
+  closure.phi_min = 0.1;
+  closure.phi_max = 0.45;
+  const auto back = analysis::cohesion_closure_from_json(analysis::to_json(closure));
+  EXPECT_EQ(back.coefficients, closure.coefficients);
+  EXPECT_DOUBLE_EQ(back.material.length_factor, 0.5);
+  for (const double phi : {0.1, 0.3})
+    EXPECT_DOUBLE_EQ(back.y3(phi, 3e-10, 1.0, 7e4, 8e-6), closure.y3(phi, 3e-10, 1.0, 7e4, 8e-6));
+  // p_s = n T (1 + 2 (1 + e) phi g0 + y3).
+  const double phi = 0.3;
+  const double n = phi / (std::numbers::pi * 8.0 / 6.0);
+  EXPECT_NEAR(
+      closure.solids_pressure(phi, 1.5, 0.9, 3e-10, 7e4, 8e-6),
+      n * 1.5 * (1.0 + 3.8 * phi * theory::carnahan_starling_g0(phi) + closure.y3(phi, 3e-10, 1.5, 7e4, 8e-6, 0.9)),
+      1e-14);
+  nlohmann::json bad = analysis::to_json(closure);
+  bad["name"] = "eq32";
+  try {
+    (void)analysis::cohesion_closure_from_json(bad);
+    FAIL() << "an unknown form was read";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.key(), "closure.name");
+  }
+  bad = analysis::to_json(closure);
+  bad["material"].erase("density");
+  try {
+    (void)analysis::cohesion_closure_from_json(bad);
+    FAIL() << "a closure without its density was read";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.key(), "closure.material.density");
+  }
+}
+
+}  // namespace
+}  // namespace enskog
