@@ -1,10 +1,14 @@
-// `enskog reproduce ye2005 | transport [--quick | --full] [--out DIR] [--parallel P] [--fit-powers 3,4] [--force]`
+// `enskog reproduce ye2005 | transport | cohesion [--quick | --full] [--out DIR] [--parallel P] [--fit-powers 3,4]
+// [--force]`
 #include <fmt/format.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <memory>
+#include <vector>
 
 #include "commands.hpp"
+#include "enskog/reproduce/cohesion.hpp"
 #include "enskog/reproduce/transport.hpp"
 #include "enskog/reproduce/ye2005.hpp"
 
@@ -23,16 +27,37 @@ struct ReproduceArgs {
   bool quiet = false;
 };
 
+// The studies by name: what each reproduces, its entry point and its figures.
+struct Study {
+  const char* name;
+  reproduce::ReproduceResult (*run)(const reproduce::ReproduceOptions&);
+  const char* figures;
+};
+
+const std::vector<Study>& studies() {
+  static const std::vector<Study> table = {
+      {"ye2005", reproduce::reproduce_ye2005, "fig01..fig13"},
+      {"transport", reproduce::reproduce_transport, "fig01..fig07"},
+      {"cohesion", reproduce::reproduce_cohesion, "fig01..fig05"},
+  };
+  return table;
+}
+
 }  // namespace
 
 Action add_reproduce_command(CLI::App& app, int argc, char** argv) {
   auto args = std::make_shared<ReproduceArgs>();
   auto* cmd = app.add_subcommand("reproduce", "Run the simulations behind a paper's figures and write its report");
   cmd->add_option("study", args->paper,
-                  "ye2005 (the figures of Ye, van der Hoef & Kuipers 2005) or transport (the measured viscosity, "
-                  "dissipation and sheared steady state against kinetic theory, and a viscosity closure)")
+                  "ye2005 (the figures of Ye, van der Hoef & Kuipers 2005), transport (the measured viscosity, "
+                  "dissipation and sheared steady state against kinetic theory, and a viscosity closure) or cohesion "
+                  "(y3 and the structure from the paper's cohesion to agglomeration, and a y3 closure)")
       ->required()
-      ->check(CLI::IsMember({"ye2005", "transport"}));
+      ->check(CLI::IsMember([] {
+        std::vector<std::string> names;
+        for (const Study& st : studies()) names.emplace_back(st.name);
+        return names;
+      }()));
   auto* quick =
       cmd->add_flag("--quick", args->quick, "Shorter runs and fewer points (default; its time: docs/performance.md)");
   cmd->add_flag("--full", args->full, "Longer runs and phi every 0.05 (hours; docs/reproduction.md)")->excludes(quick);
@@ -59,13 +84,14 @@ Action add_reproduce_command(CLI::App& app, int argc, char** argv) {
     options.log = !args->quiet;
     options.progress = !args->quiet && ::isatty(STDERR_FILENO) != 0;
     options.command = typed;
-    const bool ye2005 = args->paper == "ye2005";
-    const auto result = ye2005 ? reproduce::reproduce_ye2005(options) : reproduce::reproduce_transport(options);
+    const auto study =
+        std::find_if(studies().begin(), studies().end(), [&](const Study& st) { return args->paper == st.name; });
+    const auto result = study->run(options);
     fmt::print(
         "{} ({}): {} findings reproduced, {} partly, {} not reproduced; {} failed points\nreport: {} "
         "(and report.html, {} .png/.svg, data/, closure.json)\n",
         args->paper, mode, result.reproduced, result.partly, result.not_reproduced, result.failed_points,
-        result.report.string(), ye2005 ? "fig01..fig13" : "fig01..fig07");
+        result.report.string(), study->figures);
     return result.failed_points > 0 ? 1 : 0;
   };
 }

@@ -21,6 +21,7 @@ namespace {
 analysis::CohesionClosure test_closure() {
   analysis::CohesionClosure c;
   c.coefficients = {1.0071234567890123, -0.047743210987654321, 0.0123};
+  c.bound_fraction = 0.61234567890123456;
   c.phi_min = 0.05;
   c.phi_max = 0.45;
   return c;
@@ -33,7 +34,7 @@ struct Case {
 std::vector<Case> cases() {
   std::vector<Case> out;
   for (int i = 0; i < 12; ++i)
-    for (const double hamaker : {3e-12, 3e-10, 7.2e-8})
+    for (const double hamaker : {3e-12, 3e-10, 7.2e-8, 3e-7})
       for (const double temperature : {0.25, 1.0})
         out.push_back({0.02 + 0.045 * i, hamaker, temperature, i % 2 ? 7e4 : 2.8e5, i % 3 ? 1.0 : 0.85});
   return out;

@@ -64,7 +64,8 @@ TEST(CohesiveVirial, ClosedFormAgreesWithTheQuadratureOfEq28) {
   for (const double hamaker : {3e-10, 3e-8, 1.44e-7}) {
     for (const double phi : {0.1, 0.4}) {
       for (const double temperature : {0.5, 2.0}) {
-        const double closed = analysis::contact_model_y3(paper_material(), phi, hamaker, temperature, 7e4, 8e-6, 1.0);
+        const double closed =
+            analysis::contact_model_y3(paper_material(), phi, hamaker, temperature, 7e4, 8e-6, 1.0, 1.0);
         const double direct = quadrature_y3(phi, hamaker, temperature, 7e4, 8e-6, 0.2);
         // The closed form takes r^3 = d^3 across the overlap and the tail: O(overlap / d),
         // 0.3 % to 1 % here.
@@ -74,25 +75,49 @@ TEST(CohesiveVirial, ClosedFormAgreesWithTheQuadratureOfEq28) {
   }
 }
 
-TEST(CohesiveVirial, BindingFactorIsOneWithoutCohesionAndGrowsWithTheContactNumber) {
-  EXPECT_DOUBLE_EQ(theory::contact_binding_factor(0.0, 8e-6, 7e4, 1.0), 1.0);
+// The binary factor against the flux-weighted mean duration of a collision under the
+// constant pull F_s, by quadrature: (pi + 2 arctan(sqrt(2) s / u)) / pi at the reduced
+// normal speed u, flux-weighted as u exp(-u^2 / 2).
+double binary_factor_by_quadrature(double s) {
+  double sum = 0.0;
+  const int steps = 200000;
+  const double top = 12.0;
+  for (int i = 0; i < steps; ++i) {
+    const double u = (i + 0.5) * top / steps;
+    sum +=
+        u * std::exp(-0.5 * u * u) * (1.0 + 2.0 / std::numbers::pi * std::atan(std::sqrt(2.0) * s / u)) * top / steps;
+  }
+  return sum;
+}
+
+TEST(CohesiveVirial, BinaryAndBoundFactorsAgreeWithTheirDefinitions) {
+  for (const double s : {0.0, 0.05, 0.3, 1.0, 3.0, 25.0}) {
+    EXPECT_NEAR(theory::binary_contact_factor(s), binary_factor_by_quadrature(s), 2e-5) << "s = " << s;
+    // Binary and bound together are the Boltzmann count e^(s^2) erfc(-s).
+    if (s < 5.0)
+      EXPECT_NEAR(theory::binary_contact_factor(s) + theory::bound_pair_factor(s), std::exp(s * s) * std::erfc(-s),
+                  1e-12 * std::exp(s * s))
+          << "s = " << s;
+  }
+  EXPECT_DOUBLE_EQ(theory::binary_contact_factor(0.0), 1.0);
+  EXPECT_DOUBLE_EQ(theory::bound_pair_factor(0.0), 0.0);
+  EXPECT_NEAR(theory::binary_contact_factor(1e3), 2.0, 1e-3);
   const double a = 3e-8 * 2.0 / 12.0;
   EXPECT_NEAR(theory::contact_cohesion_number(a, 8e-6, 7e4, 1.0), (a / 6.4e-11) / std::sqrt(1.4e5), 1e-12);
-  EXPECT_GT(theory::contact_binding_factor(2.0 * a, 8e-6, 7e4, 1.0), theory::contact_binding_factor(a, 8e-6, 7e4, 1.0));
 }
 
 TEST(CohesionClosure, FitRecoversTheCoefficientsOfSyntheticData) {
   std::vector<analysis::CohesionPoint> points;
   for (const double phi : {0.05, 0.1, 0.2, 0.3, 0.4, 0.45}) {
-    for (const double hamaker : {3e-10, 3e-8}) {
+    for (const double hamaker : {3e-10, 3e-8, 1.44e-7}) {
       analysis::CohesionPoint p;
       p.phi = phi;
       p.hamaker = hamaker;
       p.temperature = 1.0;
       p.stiffness = 7e4;
       p.restitution = 0.9;
-      const double base = analysis::contact_model_y3(paper_material(), phi, hamaker, 1.0, 7e4, 8e-6, 0.9);
-      p.y3 = base * (1.02 - 0.05 * phi);
+      const auto parts = analysis::contact_model_parts(paper_material(), phi, hamaker, 1.0, 7e4, 8e-6, 0.9);
+      p.y3 = parts.binary * (1.02 - 0.05 * phi) + 0.6 * parts.bound;
       p.y3_err = 1e-3 * std::abs(p.y3);
       points.push_back(p);
     }
@@ -101,11 +126,12 @@ TEST(CohesionClosure, FitRecoversTheCoefficientsOfSyntheticData) {
   ASSERT_EQ(closure.coefficients.size(), 2U);
   EXPECT_NEAR(closure.coefficients[0], 1.02, 1e-9);
   EXPECT_NEAR(closure.coefficients[1], -0.05, 1e-9);
+  EXPECT_NEAR(closure.bound_fraction, 0.6, 1e-9);
   EXPECT_LT(closure.fit.reduced_chi_squared, 1e-12);
   EXPECT_DOUBLE_EQ(closure.phi_min, 0.05);
   EXPECT_DOUBLE_EQ(closure.phi_max, 0.45);
-  EXPECT_GT(closure.s_max, 0.2);
-  EXPECT_NEAR(closure.y3(0.3, 3e-8, 1.0, 7e4, 8e-6, 0.9), points[7].y3, 1e-12 * std::abs(points[7].y3));
+  EXPECT_GT(closure.s_max, 0.9);
+  EXPECT_NEAR(closure.y3(0.3, 3e-8, 1.0, 7e4, 8e-6, 0.9), points[10].y3, 1e-12 * std::abs(points[10].y3));
   EXPECT_THROW(analysis::fit_cohesion_closure(points, -1, paper_material()), Error);
   EXPECT_THROW(analysis::fit_cohesion_closure(std::span(points).first(2), 2, paper_material()), Error);
 }
@@ -113,11 +139,13 @@ TEST(CohesionClosure, FitRecoversTheCoefficientsOfSyntheticData) {
 TEST(CohesionClosure, JsonRoundTripAndRefusals) {
   analysis::CohesionClosure closure;
   closure.coefficients = {0.99, 0.03};
+  closure.bound_fraction = 0.7;
   closure.material.length_factor = hamaker_length_factor("derjaguin");
   closure.phi_min = 0.1;
   closure.phi_max = 0.45;
   const auto back = analysis::cohesion_closure_from_json(analysis::to_json(closure));
   EXPECT_EQ(back.coefficients, closure.coefficients);
+  EXPECT_DOUBLE_EQ(back.bound_fraction, 0.7);
   EXPECT_DOUBLE_EQ(back.material.length_factor, 0.5);
   for (const double phi : {0.1, 0.3})
     EXPECT_DOUBLE_EQ(back.y3(phi, 3e-10, 1.0, 7e4, 8e-6), closure.y3(phi, 3e-10, 1.0, 7e4, 8e-6));

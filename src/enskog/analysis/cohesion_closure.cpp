@@ -14,8 +14,8 @@ namespace enskog::analysis {
 
 double CohesionMaterial::mass() const { return density * std::numbers::pi * diameter * diameter * diameter / 6.0; }
 
-double contact_model_y3(const CohesionMaterial& material, double phi, double hamaker, double temperature,
-                        double stiffness, double z0, double restitution) {
+theory::CohesiveVirialParts contact_model_parts(const CohesionMaterial& material, double phi, double hamaker,
+                                                double temperature, double stiffness, double z0, double restitution) {
   const double m = material.mass();
   const double reduced_mass = 0.5 * m;
   theory::CohesiveVirialInputs in;
@@ -29,7 +29,13 @@ double contact_model_y3(const CohesionMaterial& material, double phi, double ham
   in.contact_time = SpringDashpot::from_restitution(stiffness, restitution, reduced_mass).collision_time(reduced_mass);
   in.inner_cutoff = z0;
   in.outer_range = material.cohesion_range;
-  return theory::cohesive_virial_from_contacts(in);
+  return theory::cohesive_virial_parts(in);
+}
+
+double contact_model_y3(const CohesionMaterial& material, double phi, double hamaker, double temperature,
+                        double stiffness, double z0, double restitution, double bound_fraction) {
+  const auto parts = contact_model_parts(material, phi, hamaker, temperature, stiffness, z0, restitution);
+  return parts.binary + bound_fraction * parts.bound;
 }
 
 namespace {
@@ -44,8 +50,8 @@ double correction(std::span<const double> c, double phi) {
 
 double CohesionClosure::y3(double phi, double hamaker, double temperature, double stiffness, double z0,
                            double restitution) const {
-  return contact_model_y3(material, phi, hamaker, temperature, stiffness, z0, restitution) *
-         correction(coefficients, phi);
+  const auto parts = contact_model_parts(material, phi, hamaker, temperature, stiffness, z0, restitution);
+  return parts.binary * correction(coefficients, phi) + bound_fraction * parts.bound;
 }
 
 double CohesionClosure::solids_pressure(double phi, double temperature, double restitution, double hamaker,
@@ -61,16 +67,23 @@ CohesionClosure fit_cohesion_closure(std::span<const CohesionPoint> points, int 
   if (degree < 0 || static_cast<std::size_t>(degree) + 1 > points.size())
     throw Error("closure.degree", std::to_string(degree),
                 fmt::format("must be in [0, {}] (the points less one)", static_cast<int>(points.size()) - 1));
+  std::vector<theory::CohesiveVirialParts> parts;
+  bool bound_matters = false;
+  for (const CohesionPoint& p : points) {
+    parts.push_back(contact_model_parts(material, p.phi, p.hamaker, p.temperature, p.stiffness, p.z0, p.restitution));
+    bound_matters = bound_matters || std::abs(parts.back().bound) > 1e-3 * std::abs(parts.back().binary);
+  }
   std::vector<std::vector<double>> design;
   std::vector<double> y, sigma;
   CohesionClosure closure;
   closure.material = material;
   closure.phi_min = points.front().phi;
   closure.phi_max = points.front().phi;
-  for (const CohesionPoint& p : points) {
-    const double base = contact_model_y3(material, p.phi, p.hamaker, p.temperature, p.stiffness, p.z0, p.restitution);
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const CohesionPoint& p = points[i];
     std::vector<double> row;
-    for (int k = 0; k <= degree; ++k) row.push_back(base * std::pow(p.phi, k));
+    for (int k = 0; k <= degree; ++k) row.push_back(parts[i].binary * std::pow(p.phi, k));
+    if (bound_matters) row.push_back(parts[i].bound);
     design.push_back(std::move(row));
     y.push_back(p.y3);
     sigma.push_back(p.y3_err);
@@ -81,13 +94,16 @@ CohesionClosure fit_cohesion_closure(std::span<const CohesionPoint> points, int 
     closure.s_max = std::max(closure.s_max, theory::contact_cohesion_number(a, p.z0, p.stiffness, p.temperature));
   }
   closure.fit = fit_linear(design, y, sigma, "closure.points");
-  closure.coefficients = closure.fit.coefficients;
+  closure.coefficients.assign(closure.fit.coefficients.begin(), closure.fit.coefficients.begin() + degree + 1);
+  closure.bound_fraction = bound_matters ? closure.fit.coefficients.back() : 0.0;
+  closure.bound_fraction_error = bound_matters ? closure.fit.standard_errors.back() : 0.0;
   return closure;
 }
 
 std::string cohesion_closure_formula() {
-  return "y3 = -(4 phi g0 a / (T Z0^2)) (t_c sqrt(T / (pi m)) B + 2 Z0 - Z0^2 / Z_max) sum_k c_k phi^k, "
-         "B = exp(2 w + s^2) erfc(-s), w = a / (Z0 T), s = a / (Z0^2 sqrt(2 K T)), "
+  return "y3 = P(phi) Y (l_c e^(2w) (2 - e^(s^2) erfc(s)) + 2 Z0 - Z0^2 / Z_max) + beta Y l_c e^(2w) 2 (e^(s^2) - 1), "
+         "Y = -4 phi g0 a / (T Z0^2), P(phi) = sum_k c_k phi^k, l_c = t_c sqrt(T / (pi m)), w = a / (Z0 T), "
+         "s = a / (Z0^2 sqrt(2 K T)), "
          "a = A L / 12 with L = d (paper) or d / 2 (derjaguin), g0 = (1 - phi/2) / (1 - phi)^3, "
          "t_c = pi / sqrt(K / m_eff - eta^2 / (4 m_eff^2)), m_eff = m / 2, "
          "eta = 2 sqrt(m_eff K) (-ln e) / sqrt(pi^2 + ln^2 e), m = rho_p pi d^3 / 6";
@@ -98,6 +114,8 @@ nlohmann::json to_json(const CohesionClosure& closure) {
   j["name"] = kContactClosureForm;
   j["form"] = cohesion_closure_formula();
   j["coefficients"] = closure.coefficients;
+  j["bound_pair_fraction"] = closure.bound_fraction;
+  j["bound_pair_fraction_error"] = closure.bound_fraction_error;
   j["material"] = {{"diameter", closure.material.diameter},
                    {"density", closure.material.density},
                    {"cohesion_range", closure.material.cohesion_range},
@@ -130,6 +148,7 @@ CohesionClosure cohesion_closure_from_json(const nlohmann::json& entry) {
     if (!c.is_number()) throw Error("closure.coefficients", c.dump(), "must be a number");
     closure.coefficients.push_back(c.get<double>());
   }
+  closure.bound_fraction = number_at(entry, "bound_pair_fraction", "closure.");
   if (!entry.contains("material")) throw Error("closure.material", "missing", "must be an object");
   const nlohmann::json& m = entry.at("material");
   closure.material.diameter = number_at(m, "diameter", "closure.material.");

@@ -1,8 +1,9 @@
-// The cohesion closure a two-fluid code can use: y3 of eq 28 from contacts and the tail
-// (theory/cohesive_virial.hpp, no fitted coefficient), times a correction in phi fitted to
+// The cohesion closure a two-fluid code can use: y3 of eq 28 from contacts
+// (theory/cohesive_virial.hpp: the binary collisions with the tail, and the bound pairs),
+// with a correction in phi to the first and the fraction beta of the second fitted to
 // measured y3,
 //
-//   y3 = y3_contacts(phi, g0_CS(phi), A, T, t_c(K, e), Z0) * sum_k c_k phi^k,
+//   y3 = y3_binary(phi, g0_CS(phi), A, T, K, e, Z0) sum_k c_k phi^k + beta y3_bound(...),
 //
 // and the solids pressure of eq 30 with it, p_s = n T (1 + 2 (1 + e) phi g0 + y3). The
 // closure is dimensionally consistent: in reduced units (d = 2, rho_p = 1) or in SI
@@ -19,6 +20,7 @@
 #include <vector>
 
 #include "enskog/analysis/linear_fit.hpp"
+#include "enskog/theory/cohesive_virial.hpp"
 
 namespace enskog::analysis {
 
@@ -36,10 +38,12 @@ struct CohesionMaterial {
 struct CohesionClosure {
   CohesionMaterial material;
   std::vector<double> coefficients{1.0};  // c_k of sum_k c_k phi^k, k = 0, 1, ...
-  LinearFit fit;                          // errors, covariance, chi^2 of the fitted c_k
-  double phi_min = 0.0, phi_max = 0.0;    // where it was fitted
-  double w_max = 0.0;                     // the largest w = a / (Z0 T) fitted (a = A L / 12)
-  double s_max = 0.0;                     // the largest s = a / (Z0^2 sqrt(2 K T)) fitted
+  double bound_fraction = 1.0;            // beta
+  double bound_fraction_error = 0.0;
+  LinearFit fit;                        // errors, covariance, chi^2 of the fitted c_k
+  double phi_min = 0.0, phi_max = 0.0;  // where it was fitted
+  double w_max = 0.0;                   // the largest w = a / (Z0 T) fitted (a = A L / 12)
+  double s_max = 0.0;                   // the largest s = a / (Z0^2 sqrt(2 K T)) fitted
 
   // y3 at phi for temperature T (energy), stiffness K, restitution e, inner cut-off Z0.
   [[nodiscard]] double y3(double phi, double hamaker, double temperature, double stiffness, double z0,
@@ -49,10 +53,12 @@ struct CohesionClosure {
                                        double stiffness, double z0) const;
 };
 
-// y3 of theory/cohesive_virial.hpp with g0 of Carnahan-Starling and t_c of the spring-
-// dashpot contact: the closure with its correction 1.
+// The parts of theory/cohesive_virial.hpp with g0 of Carnahan-Starling and t_c of the
+// spring-dashpot contact, and y3 = binary + beta bound with no fitted correction.
+theory::CohesiveVirialParts contact_model_parts(const CohesionMaterial& material, double phi, double hamaker,
+                                                double temperature, double stiffness, double z0, double restitution);
 double contact_model_y3(const CohesionMaterial& material, double phi, double hamaker, double temperature,
-                        double stiffness, double z0, double restitution);
+                        double stiffness, double z0, double restitution, double bound_fraction);
 
 // One measured point of y3 and the conditions it was measured at.
 struct CohesionPoint {
@@ -60,8 +66,9 @@ struct CohesionPoint {
   double y3 = 0.0, y3_err = 0.0;
 };
 
-// Fits c_0 ... c_degree to the points (weights 1 / y3_err^2). Throws enskog::Error
-// (key "closure.degree") for a negative degree or too few points.
+// Fits c_0 ... c_degree and beta to the points (weights 1 / y3_err^2); beta is left at 0
+// when no point has bound pairs to speak of (every y3_bound below 1e-3 of its y3_binary).
+// Throws enskog::Error (key "closure.degree") for a negative degree or too few points.
 CohesionClosure fit_cohesion_closure(std::span<const CohesionPoint> points, int degree,
                                      const CohesionMaterial& material);
 

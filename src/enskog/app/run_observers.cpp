@@ -1,12 +1,16 @@
 #include "enskog/app/run_observers.hpp"
 
 #include <algorithm>
+#include <cmath>
 
+#include "enskog/app/run_simulation.hpp"
 #include "enskog/measure/bond_order_observer.hpp"
+#include "enskog/measure/cohesive_rdf_observer.hpp"
 #include "enskog/measure/pressure_tensor_observer.hpp"
 #include "enskog/measure/rdf_observer.hpp"
 #include "enskog/measure/shear_observer.hpp"
 #include "enskog/measure/snapshot_observer.hpp"
+#include "enskog/measure/structure_observer.hpp"
 #include "enskog/measure/velocity_histogram_observer.hpp"
 
 namespace enskog {
@@ -38,6 +42,16 @@ RunObservers make_run_observers(const RunConfig& config, const System& system, c
     observers.all.push_back(std::make_unique<SnapshotObserver>(out_dir, snapshots, system, resuming));
   }
   if (m.bond_order_interval > 0.0) observers.all.push_back(std::make_unique<BondOrderObserver>(m.bond_order_interval));
+  // y3 from the pair distribution beside the virial's, wherever there is cohesion.
+  if (!config.hard() && config.contact.hamaker > 0.0)
+    observers.all.push_back(std::make_unique<CohesiveRdfObserver>(
+        make_contact_law(config.contact, system.mass, system.diameter).cohesion, config.run.max_overlap));
+  if (m.structure_interval > 0.0) {
+    // About 16 particles per cell for the local temperature.
+    const int cells = std::max(1, static_cast<int>(std::cbrt(static_cast<double>(system.size()) / 16.0)));
+    observers.all.push_back(std::make_unique<StructureObserver>(
+        m.structure_interval, system.diameter + config.contact.cohesion_range, cells));
+  }
   return observers;
 }
 

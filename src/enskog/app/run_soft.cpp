@@ -52,6 +52,19 @@ void check_stability(const Sample& sample, const ThermoRow& row, double max_over
   }
 }
 
+// The engine stopped at the step where it went unstable (checked at every step).
+[[noreturn]] void throw_instability(const SoftInstability& bad, double diameter, const RunConfig& config) {
+  if (bad.non_finite)
+    throw Error(
+        fmt::format("run unstable at t = {:.4f}: non-finite kinetic energy; likely run.dt too large for "
+                    "contact.stiffness",
+                    bad.time));
+  throw Error(
+      fmt::format("run unstable at t = {:.4f}: overlap {:.3g} d exceeds run.max_overlap = {:.3g} d; "
+                  "contact.stiffness too low for the temperature, or cohesion too strong",
+                  bad.time, bad.overlap / diameter, config.run.max_overlap));
+}
+
 }  // namespace
 
 void run_soft_model(RunContext& ctx) {
@@ -69,6 +82,7 @@ void run_soft_model(RunContext& ctx) {
   engine_settings.dt = config.run.dt;
   engine_settings.skin = config.run.skin;
   engine_settings.threads = threads_to_use(config.run.threads, system.size());
+  engine_settings.max_overlap = config.run.max_overlap * system.diameter;
   // The engine's constructor builds the list (reordering the store) and computes forces;
   // a resumed run then puts back the checkpoint's store and the engine's state.
   std::optional<Particles> restored;
@@ -126,6 +140,7 @@ void run_soft_model(RunContext& ctx) {
     std::uint64_t next = std::min(total, (step / every + 1) * every);
     if (step < equilibration) next = std::min(next, equilibration);
     engine.advance(next - step);
+    if (const SoftInstability& bad = engine.instability(); bad.found) throw_instability(bad, system.diameter, config);
     step = next;
     if (step % every == 0) {
       observe(step);

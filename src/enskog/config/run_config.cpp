@@ -264,6 +264,8 @@ void validate_shear(const RunConfig& c, const KeyReader& keys) {
           std::to_string(c.measure.rdf_every), "must be 0 with shear.rate > 0 (g(r) assumes an unsheared box)");
   require(c.measure.bond_order_interval == 0.0, "measure.bond_order_interval", render(c.measure.bond_order_interval),
           "must be 0 with shear.rate > 0 (the bond order assumes an unsheared box)");
+  require(c.measure.structure_interval == 0.0, "measure.structure_interval", render(c.measure.structure_interval),
+          "must be 0 with shear.rate > 0 (the local temperature assumes an unsheared box)");
 }
 
 void validate(const RunConfig& c, const KeyReader& keys) {
@@ -368,6 +370,11 @@ void validate(const RunConfig& c, const KeyReader& keys) {
   require(mea.bond_order_interval == 0.0 || (run.equilibration_time + run.time) / mea.bond_order_interval <= 1.0e5,
           "measure.bond_order_interval", render(mea.bond_order_interval),
           "gives more than 1e5 bond-order samples over the run; make it larger");
+  require(std::isfinite(mea.structure_interval) && mea.structure_interval >= 0.0, "measure.structure_interval",
+          render(mea.structure_interval), "must be >= 0 (simulated time; 0: no structure)");
+  require(mea.structure_interval == 0.0 || (run.equilibration_time + run.time) / mea.structure_interval <= 1.0e5,
+          "measure.structure_interval", render(mea.structure_interval),
+          "gives more than 1e5 structure samples over the run; make it larger");
   validate_shear(c, keys);
   require(std::isfinite(mea.green_kubo_time) && mea.green_kubo_time >= 0.0, "measure.green_kubo_time",
           render(mea.green_kubo_time), "must be >= 0 (simulated time; 0: ten mean free times)");
@@ -394,6 +401,11 @@ void validate(const RunConfig& c, const KeyReader& keys) {
           render(mea.bond_order_interval),
           "needs a box (L = " + render(length) + ") at least twice the bond cutoff (" + render(bond_cutoff) +
               "): more particles, or 0");
+  const double bond_distance = units::diameter + con.cohesion_range;
+  require(mea.structure_interval == 0.0 || length >= 2.0 * bond_distance, "measure.structure_interval",
+          render(mea.structure_interval),
+          "needs a box (L = " + render(length) + ") at least twice the cluster bond distance d + cohesion_range (" +
+              render(bond_distance) + "): more particles, or 0");
 }
 
 }  // namespace
@@ -451,6 +463,7 @@ RunConfig parse_run_config(toml::table table, const std::vector<std::string>& ov
   keys.read("measure.snapshot_format", c.measure.snapshot_format);
   keys.read("measure.snapshot_final", c.measure.snapshot_final);
   keys.read("measure.bond_order_interval", c.measure.bond_order_interval);
+  keys.read("measure.structure_interval", c.measure.structure_interval);
   keys.read("measure.viscosity_green_kubo", c.measure.viscosity_green_kubo);
   keys.read("measure.green_kubo_time", c.measure.green_kubo_time);
   keys.reject_unknown();
@@ -542,6 +555,7 @@ toml::table RunConfig::to_toml() const {
                               {"snapshot_format", measure.snapshot_format},
                               {"snapshot_final", measure.snapshot_final},
                               {"bond_order_interval", measure.bond_order_interval},
+                              {"structure_interval", measure.structure_interval},
                               {"viscosity_green_kubo", measure.viscosity_green_kubo},
                               {"green_kubo_time", measure.green_kubo_time}}},
   };

@@ -86,6 +86,10 @@ struct MeasureSettings {
   // Bond-orientational order (Q6, crystal-like fraction: measure/bond_order_observer.hpp)
   // every bond_order_interval of simulated time; 0: none.
   double bond_order_interval = 0.0;
+  // The structure of a cohesive gas (bonded clusters within d + contact.cohesion_range,
+  // S(k_min), local over global T: measure/structure_observer.hpp) every
+  // structure_interval of measured time; 0: none.
+  double structure_interval = 0.0;
   // The Green-Kubo shear viscosity from the pressure tensor's samples
   // (measure/pressure_tensor_observer.hpp), integrated over green_kubo_time (0: ten
   // Enskog mean free times at the measured T).

@@ -67,6 +67,7 @@ ClosureCode make_closure_code(const analysis::CohesionClosure& closure, const st
   v.density = number(closure.material.density);
   v.cohesion_range = number(closure.material.cohesion_range);
   v.length_factor = number(closure.material.length_factor);
+  v.bound_fraction = number(closure.bound_fraction);
   v.validity =
       fmt::format("fitted on phi in [{:.3g}, {:.3g}], w <= {:.3g}, s <= {:.3g}; reduced chi^2 = {:.3g}",
                   closure.phi_min, closure.phi_max, closure.w_max, closure.s_max, closure.fit.reduced_chi_squared);

@@ -16,10 +16,11 @@ struct ClosureTemplateValues {
   std::string validity;                   // the fitted ranges and chi^2, for the header comment
   std::vector<std::string> coefficients;  // c_k to 17 digits
   std::string diameter, density, cohesion_range, length_factor;
+  std::string bound_fraction;  // beta
 };
 
 // "@KEY@" in text replaced by the values (SOURCE, FORMULA, VALIDITY, NCOEF, COEFS joined
-// by `separator` with `suffix` after each, D, RHO, RANGE, LF).
+// by `separator` with `suffix` after each, D, RHO, RANGE, LF, BETA, VERSION).
 std::string fill_closure_template(std::string text, const ClosureTemplateValues& v, const std::string& separator,
                                   const std::string& suffix = "");
 

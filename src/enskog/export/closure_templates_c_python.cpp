@@ -27,6 +27,7 @@ std::string fill_closure_template(std::string text, const ClosureTemplateValues&
       {"@RHO@", real(v.density)},
       {"@RANGE@", real(v.cohesion_range)},
       {"@LF@", real(v.length_factor)},
+      {"@BETA@", real(v.bound_fraction)},
       {"@VERSION@", std::string(version) + " (" + git_version + ")"}};
   for (const auto& [key, value] : values) {
     for (std::size_t at = text.find(key); at != std::string::npos; at = text.find(key, at + value.size()))
@@ -54,6 +55,7 @@ constexpr const char* kCHeader = R"(/* enskog_closure.h: the cohesion closure of
 
 #define ENSKOG_CLOSURE_NCOEF @NCOEF@
 static const double enskog_closure_coefficients[ENSKOG_CLOSURE_NCOEF] = {@COEFS@};
+static const double enskog_closure_bound_fraction = @BETA@;
 static const double enskog_closure_diameter = @D@;
 static const double enskog_closure_density = @RHO@;
 static const double enskog_closure_cohesion_range = @RANGE@;
@@ -83,13 +85,16 @@ static inline double enskog_closure_y3_material(double phi, double hamaker, doub
   const double a = hamaker * enskog_closure_length_factor * diameter / 12.0;
   const double w = a / (z0 * temperature);
   const double s = (a / (z0 * z0)) / sqrt(2.0 * stiffness * temperature);
-  const double binding = exp(2.0 * w + s * s) * erfc(-s);
+  const double edge = exp(2.0 * w);
+  const double binary = 2.0 - exp(s * s) * erfc(s);
+  const double bound = 2.0 * expm1(s * s);
   const double lc = enskog_closure_contact_time(stiffness, restitution, mass) * sqrt(temperature / (pi * mass));
   const double tail = 2.0 * z0 - z0 * z0 / cohesion_range;
-  const double base = -(4.0 * phi * enskog_closure_g0(phi) * a / (temperature * z0 * z0)) * (lc * binding + tail);
+  const double prefactor = -(4.0 * phi * enskog_closure_g0(phi) * a / (temperature * z0 * z0));
   double correction = 0.0;
   for (int k = ENSKOG_CLOSURE_NCOEF - 1; k >= 0; --k) correction = correction * phi + enskog_closure_coefficients[k];
-  return base * correction;
+  return prefactor * (lc * edge * binary + tail) * correction +
+         enskog_closure_bound_fraction * prefactor * lc * edge * bound;
 }
 
 static inline double enskog_closure_y3(double phi, double hamaker, double temperature, double stiffness, double z0,
@@ -136,6 +141,7 @@ numpy array; the other arguments are numbers. Generated code: regenerate with
 import math
 
 COEFFICIENTS = (@COEFS@,)
+BOUND_PAIR_FRACTION = @BETA@
 DIAMETER = @D@
 DENSITY = @RHO@
 COHESION_RANGE = @RANGE@
@@ -163,14 +169,16 @@ def y3(phi, hamaker, temperature, stiffness, z0=8e-6, restitution=1.0, diameter=
     a = hamaker * LENGTH_FACTOR * diameter / 12.0
     w = a / (z0 * temperature)
     s = (a / (z0 * z0)) / math.sqrt(2.0 * stiffness * temperature)
-    binding = math.exp(2.0 * w + s * s) * math.erfc(-s)
+    edge = math.exp(2.0 * w)
+    binary = 2.0 - math.exp(s * s) * math.erfc(s)
+    bound = 2.0 * math.expm1(s * s)
     lc = contact_time(stiffness, restitution, mass) * math.sqrt(temperature / (math.pi * mass))
     tail = 2.0 * z0 - z0 * z0 / cohesion_range
-    base = -(4.0 * phi * g0(phi) * a / (temperature * z0 * z0)) * (lc * binding + tail)
+    prefactor = -(4.0 * phi * g0(phi) * a / (temperature * z0 * z0))
     correction = 0.0
     for c in reversed(COEFFICIENTS):
         correction = correction * phi + c
-    return base * correction
+    return prefactor * (lc * edge * binary + tail) * correction + BOUND_PAIR_FRACTION * prefactor * lc * edge * bound
 
 
 def solids_pressure(phi, temperature, restitution, hamaker, stiffness, z0=8e-6, diameter=DIAMETER,

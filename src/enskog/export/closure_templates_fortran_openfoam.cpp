@@ -26,6 +26,7 @@ module enskog_closure
   integer, parameter, public :: enskog_ncoef = @NCOEF@
   real(dp), parameter, public :: enskog_coefficients(enskog_ncoef) = [ &
       @COEFS@ ]
+  real(dp), parameter, public :: enskog_bound_fraction = @BETA@
   real(dp), parameter, public :: enskog_diameter = @D@
   real(dp), parameter, public :: enskog_density = @RHO@
   real(dp), parameter, public :: enskog_cohesion_range = @RANGE@
@@ -55,21 +56,24 @@ contains
   pure real(dp) function enskog_y3_material(phi, hamaker, temperature, stiffness, z0, restitution, diameter, &
                                             density, cohesion_range)
     real(dp), intent(in) :: phi, hamaker, temperature, stiffness, z0, restitution, diameter, density, cohesion_range
-    real(dp) :: mass, a, w, s, binding, lc, tail, base, correction
+    real(dp) :: mass, a, w, s, edge, binary, bound, lc, tail, prefactor, correction
     integer :: k
     mass = density * pi * diameter * diameter * diameter / 6.0_dp
     a = hamaker * enskog_length_factor * diameter / 12.0_dp
     w = a / (z0 * temperature)
     s = (a / (z0 * z0)) / sqrt(2.0_dp * stiffness * temperature)
-    binding = exp(2.0_dp * w + s * s) * erfc(-s)
+    edge = exp(2.0_dp * w)
+    binary = 2.0_dp - exp(s * s) * erfc(s)
+    bound = 2.0_dp * (exp(s * s) - 1.0_dp)
     lc = enskog_contact_time(stiffness, restitution, mass) * sqrt(temperature / (pi * mass))
     tail = 2.0_dp * z0 - z0 * z0 / cohesion_range
-    base = -(4.0_dp * phi * enskog_g0(phi) * a / (temperature * z0 * z0)) * (lc * binding + tail)
+    prefactor = -(4.0_dp * phi * enskog_g0(phi) * a / (temperature * z0 * z0))
     correction = 0.0_dp
     do k = enskog_ncoef, 1, -1
       correction = correction * phi + enskog_coefficients(k)
     end do
-    enskog_y3_material = base * correction
+    enskog_y3_material = prefactor * (lc * edge * binary + tail) * correction + &
+        enskog_bound_fraction * prefactor * lc * edge * bound
   end function enskog_y3_material
 
   pure real(dp) function enskog_y3(phi, hamaker, temperature, stiffness, z0, restitution)
@@ -248,6 +252,7 @@ namespace
     const Foam::scalar enskogCoefficients[] = {@COEFS@};
     const Foam::label enskogNcoef = @NCOEF@;
     const Foam::scalar enskogLengthFactor = @LF@;
+    const Foam::scalar enskogBoundFraction = @BETA@;
 }
 
 Foam::kineticTheoryModels::granularPressureModels::EnskogCohesive::EnskogCohesive
@@ -295,7 +300,9 @@ Foam::kineticTheoryModels::granularPressureModels::EnskogCohesive::y3
         const scalar a = A*enskogLengthFactor*d/12.0;
         const scalar w = a/(z0*T);
         const scalar s = (a/(z0*z0))/sqrt(2.0*K*T);
-        const scalar binding = exp(2.0*w + s*s)*erfc(-s);
+        const scalar edge = exp(2.0*w);
+        const scalar binary = 2.0 - exp(s*s)*erfc(s);
+        const scalar bound = 2.0*(exp(s*s) - 1.0);
         const scalar lc = tc*sqrt(T/(pi*mass));
         const scalar tail = 2.0*z0 - z0*z0/range;
         scalar correction = 0.0;
@@ -303,7 +310,9 @@ Foam::kineticTheoryModels::granularPressureModels::EnskogCohesive::y3
         {
             correction = correction*phi + enskogCoefficients[k];
         }
-        y3f[celli] = -(4.0*phi*g0[celli]*a/(T*z0*z0))*(lc*binding + tail)*correction;
+        const scalar prefactor = -(4.0*phi*g0[celli]*a/(T*z0*z0));
+        y3f[celli] =
+            prefactor*(lc*edge*binary + tail)*correction + enskogBoundFraction*prefactor*lc*edge*bound;
     }
     y3f.correctBoundaryConditions();
     return ty3;
@@ -331,8 +340,10 @@ Foam::kineticTheoryModels::granularPressureModels::EnskogCohesive::granularPress
     const dimensionedScalar& e
 ) const
 {
-    // d/d alpha1 of rho1 alpha1 (1 + 2 (1 + e) alpha1 g0 + y3), y3 = alpha1 g0 Q(Theta) P(alpha1):
-    // the y3 term differentiated at fixed Theta, the correction P by its polynomial.
+    // d/d alpha1 of rho1 alpha1 (1 + 2 (1 + e) alpha1 g0 + y3) at fixed Theta; y3 is alpha1 g0
+    // times a function of Theta and the polynomial P(alpha1) on its binary part, so
+    // dy3/dalpha1 = y3 (1/alpha1 + g0'/g0) + (the binary part) alpha1 g0 Q P'; the last
+    // term is taken as y3 P'/P, exact for the binary part, which dominates where s < 1.
     const volScalarField y3f(y3(alpha1, g0, rho1, e));
     volScalarField P(volScalarField::New("P", alpha1.mesh(), dimensionedScalar(dimless, Zero)));
     volScalarField dP(volScalarField::New("dP", alpha1.mesh(), dimensionedScalar(dimless, Zero)));

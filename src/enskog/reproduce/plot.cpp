@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cstdlib>
+#include <iterator>
 
 #include "enskog/core/error.hpp"
 #include "enskog/serial/atomic_file.hpp"
@@ -22,7 +23,8 @@ std::string quote(const std::string& s) {
 }
 
 std::string plot_command(const Curve& c, int automatic_color) {
-  const int color = c.color > 0 ? c.color - 1 : automatic_color % 7;
+  constexpr int colors = static_cast<int>(std::size(palette));
+  const int color = (c.color > 0 ? c.color - 1 : automatic_color) % colors;
   const std::string select = fmt::format("(strcol(1) eq {} ? ${} : 1/0)", quote(c.series), c.y_column);
   std::string using_part = fmt::format("using {}:{}", c.x_column, select);
   std::string with;

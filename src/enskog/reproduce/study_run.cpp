@@ -1,9 +1,14 @@
 #include "enskog/reproduce/study_run.hpp"
 
+#include <fmt/format.h>
+
+#include <chrono>
 #include <ctime>
 
 #include "enskog/core/error.hpp"
 #include "enskog/core/version.hpp"
+#include "enskog/reproduce/plot.hpp"
+#include "enskog/serial/atomic_file.hpp"
 
 namespace enskog::reproduce {
 
@@ -63,6 +68,32 @@ std::string now_text() {
   char buffer[64];
   std::strftime(buffer, sizeof buffer, "%Y-%m-%d %H:%M:%S UTC", std::gmtime(&t));
   return buffer;
+}
+
+ReproduceResult run_study(const ReproduceOptions& options, const StudyPlan& plan) {
+  require_gnuplot();
+  const auto start = std::chrono::steady_clock::now();
+  const std::string started = now_text();
+  const SweepSpec spec = make_sweep(plan.sweep_name, toml::table{}, plan.points, options.parallel);
+  const SweepResult sweep = run_study_sweep(spec, options);
+  const detail::Results results(sweep);
+
+  if (options.log) fmt::print(stderr, "drawing the figures and writing the report\n");
+  nlohmann::json closure = {{"code_version", git_version}, {"enskog_version", version}, {"mode", plan.mode}};
+  std::vector<FigureReport> figures = plan.figures(results, closure);
+  write_file_atomically(options.out_dir / "closure.json", closure.dump(2) + "\n");
+
+  ReproduceResult result;
+  count_verdicts(figures, result);
+  result.failed_points = sweep.failed;
+  ReportHeader header = study_header(options, plan.mode, started,
+                                     std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(),
+                                     plan.points.size(), sweep);
+  plan.describe(header, sweep);
+  append_failed_points(results.failed(), figures);
+  write_report(options.out_dir, header, figures);
+  result.report = options.out_dir / "report.md";
+  return result;
 }
 
 }  // namespace enskog::reproduce

@@ -3,9 +3,12 @@
 #pragma once
 
 #include <filesystem>
+#include <functional>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
+#include "enskog/reproduce/evidence.hpp"
 #include "enskog/reproduce/report.hpp"
 #include "enskog/sweep/sweep_runner.hpp"
 #include "enskog/sweep/sweep_spec.hpp"
@@ -49,5 +52,19 @@ ReportHeader study_header(const ReproduceOptions& options, const std::string& mo
 
 // Now, as "YYYY-MM-DD HH:MM:SS UTC".
 std::string now_text();
+
+// A study as run_study takes it: its sweep's name and points, the figures drawn from the
+// results (which fill closure.json's object), and its part of the report header.
+struct StudyPlan {
+  std::string sweep_name;  // e.g. "transport-quick"
+  std::string mode;        // "quick" or "full"
+  std::vector<NamedPoint> points;
+  std::function<std::vector<FigureReport>(const detail::Results&, nlohmann::json& closure)> figures;
+  std::function<void(ReportHeader&, const SweepResult&)> describe;
+};
+
+// What every study does: the sweep (OUT/runs, resumable), the figures, closure.json (the
+// figures' object with the code version and the mode) and the report.
+ReproduceResult run_study(const ReproduceOptions& options, const StudyPlan& plan);
 
 }  // namespace enskog::reproduce

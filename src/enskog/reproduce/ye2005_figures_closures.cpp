@@ -335,7 +335,7 @@ Finding contact_closure(const Context& c, nlohmann::json& closures) {
   std::string text = "measured / predicted y3 with no fitted coefficient: ";
   for (const auto& p : points) {
     const double predicted =
-        analysis::contact_model_y3(material, p.phi, p.hamaker, p.temperature, p.stiffness, p.z0, p.restitution);
+        analysis::contact_model_y3(material, p.phi, p.hamaker, p.temperature, p.stiffness, p.z0, p.restitution, 1.0);
     text += fmt::format("A = {:.0e}, phi = {:.2f}: {:.3f} ± {:.3f}; ", p.hamaker, p.phi, p.y3 / predicted,
                         p.y3_err / std::abs(predicted));
   }

@@ -122,7 +122,15 @@ SoftSphereEngine::SoftSphereEngine(System& system, const NormalContactLaw& law, 
 void SoftSphereEngine::advance(std::uint64_t k) {
   // Only the last step's pair sums are seen (by the observers): the others skip the
   // stress tensors.
-  for (std::uint64_t n = 0; n < k; ++n) one_step(n + 1 == k);
+  // Each step's overlap and kinetic energy are at hand from the pair loop: checking them
+  // costs two comparisons a step.
+  for (std::uint64_t n = 0; n < k; ++n) {
+    one_step(n + 1 == k);
+    if (pair_sums_.max_overlap > settings_.max_overlap || !std::isfinite(kinetic_energy_)) {
+      instability_ = {true, system_.time, pair_sums_.max_overlap, !std::isfinite(kinetic_energy_)};
+      break;
+    }
+  }
   synchronize();
 }
 

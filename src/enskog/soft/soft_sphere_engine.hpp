@@ -11,6 +11,7 @@
 #pragma once
 
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 #include "enskog/contact/normal_contact_law.hpp"
@@ -26,6 +27,19 @@ struct SoftEngineSettings {
   double skin = 0.1;  // Verlet skin, in length units
   int threads = 1;
   bool sort_by_cell = true;
+  // advance() stops at the first step whose largest overlap exceeds this (length units)
+  // or whose kinetic energy is not finite: instability() then says when and why.
+  double max_overlap = std::numeric_limits<double>::infinity();
+};
+
+// The step where a run went unstable: an overlap beyond SoftEngineSettings::max_overlap,
+// or a non-finite kinetic energy (a NaN anywhere in the positions or velocities reaches
+// it within a step).
+struct SoftInstability {
+  bool found = false;
+  double time = 0.0;
+  double overlap = 0.0;  // the step's largest overlap, length units
+  bool non_finite = false;
 };
 
 class SoftSphereEngine {
@@ -39,6 +53,7 @@ class SoftSphereEngine {
 
   // The pair sums of the last step (with its stress tensors and dissipation).
   [[nodiscard]] const PairSums& pair_sums() const { return pair_sums_; }
+  [[nodiscard]] const SoftInstability& instability() const { return instability_; }
   [[nodiscard]] std::uint64_t steps() const { return steps_; }
   [[nodiscard]] const VerletList& neighbors() const { return neighbors_; }
   // The engine's own state between two advance() calls (the System's particles, forces
@@ -64,6 +79,7 @@ class SoftSphereEngine {
   VerletList neighbors_;
   PairForces forces_;
   PairSums pair_sums_;
+  SoftInstability instability_;
   double kinetic_energy_ = 0.0;
   bool needs_rebuild_ = false;                    // set by the drift loop
   bool kick_pending_ = false;                     // v lacks the second half kick h F ...
