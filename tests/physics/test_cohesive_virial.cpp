@@ -23,7 +23,7 @@ TEST(CohesiveVirial, MatchesTheClosureFromContactsAndTheRdfRoute) {
       "[system]\nn_particles = 500\nphi = 0.3\ninit = \"random\"\n[contact]\nstiffness = 7.0e4\nrestitution = "
       "1.0\nhamaker = 7.2e-8\nz0 = 8.0e-6\ncohesion_range = 0.2\n[drive]\nkind = \"rescale\"\ntemperature = "
       "1.0\n[run]\ndt = 1.0e-4\nequilibration_time = 5\ntime = 60\nsample_interval = 0.05\nseed = 3\n[measure]\n"
-      "rdf_every = 0\n";
+      "rdf_every = 0\ncohesive_rdf_every = 1\n";
   const auto s = testing::run_in_scratch("cohesive_virial", text, [](const std::filesystem::path& dir) {
     EXPECT_TRUE(std::filesystem::exists(dir / "cohesive_rdf.csv"));
   });

@@ -43,9 +43,10 @@ RunObservers make_run_observers(const RunConfig& config, const System& system, c
   }
   if (m.bond_order_interval > 0.0) observers.all.push_back(std::make_unique<BondOrderObserver>(m.bond_order_interval));
   // y3 from the pair distribution beside the virial's, wherever there is cohesion.
-  if (!config.hard() && config.contact.hamaker > 0.0)
-    observers.all.push_back(std::make_unique<CohesiveRdfObserver>(
-        make_contact_law(config.contact, system.mass, system.diameter).cohesion, config.run.max_overlap));
+  if (!config.hard() && config.contact.hamaker > 0.0 && m.cohesive_rdf_every > 0)
+    observers.all.push_back(
+        std::make_unique<CohesiveRdfObserver>(make_contact_law(config.contact, system.mass, system.diameter).cohesion,
+                                              config.run.max_overlap, static_cast<int>(m.cohesive_rdf_every)));
   if (m.structure_interval > 0.0) {
     // About 16 particles per cell for the local temperature.
     const int cells = std::max(1, static_cast<int>(std::cbrt(static_cast<double>(system.size()) / 16.0)));

@@ -359,6 +359,8 @@ void validate(const RunConfig& c, const KeyReader& keys) {
   require(mea.rdf_bins >= 1 && mea.rdf_bins <= 100000, "measure.rdf_bins", std::to_string(mea.rdf_bins),
           "must be in [1, 100000]");
   require(mea.rdf_every >= 0, "measure.rdf_every", std::to_string(mea.rdf_every), "must be >= 0 (0: no g(r))");
+  require(mea.cohesive_rdf_every >= 0, "measure.cohesive_rdf_every", std::to_string(mea.cohesive_rdf_every),
+          "must be >= 0 (in samples; 0: no y3 from g(r))");
   require(std::isfinite(mea.snapshot_interval) && mea.snapshot_interval >= 0.0, "measure.snapshot_interval",
           render(mea.snapshot_interval), "must be >= 0 (simulated time; 0: only the final snapshot)");
   require(mea.snapshot_interval == 0.0 || (run.equilibration_time + run.time) / mea.snapshot_interval <= 1.0e6,
@@ -459,6 +461,7 @@ RunConfig parse_run_config(toml::table table, const std::vector<std::string>& ov
   keys.read("measure.rdf_bins", c.measure.rdf_bins);
   keys.read("measure.rdf_max", c.measure.rdf_max);
   keys.read("measure.rdf_every", c.measure.rdf_every);
+  keys.read("measure.cohesive_rdf_every", c.measure.cohesive_rdf_every);
   keys.read("measure.snapshot_interval", c.measure.snapshot_interval);
   keys.read("measure.snapshot_format", c.measure.snapshot_format);
   keys.read("measure.snapshot_final", c.measure.snapshot_final);
@@ -551,6 +554,7 @@ toml::table RunConfig::to_toml() const {
                               {"rdf_bins", measure.rdf_bins},
                               {"rdf_max", measure.rdf_max},
                               {"rdf_every", measure.rdf_every},
+                              {"cohesive_rdf_every", measure.cohesive_rdf_every},
                               {"snapshot_interval", measure.snapshot_interval},
                               {"snapshot_format", measure.snapshot_format},
                               {"snapshot_final", measure.snapshot_final},

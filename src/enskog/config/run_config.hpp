@@ -78,6 +78,9 @@ struct MeasureSettings {
   std::int64_t rdf_bins = 200;
   double rdf_max = 0.0;         // 0: min(3 d, L/2)
   std::int64_t rdf_every = 10;  // in samples
+  // y3 from the finely binned g(r) (measure/cohesive_rdf_observer.hpp), in soft runs with
+  // cohesion, every cohesive_rdf_every measured samples; 0: none.
+  std::int64_t cohesive_rdf_every = 10;
   // Snapshots (measure/snapshot_observer.hpp): every snapshot_interval of simulated time
   // (0: none during the run), and of the final state if snapshot_final.
   double snapshot_interval = 0.0;

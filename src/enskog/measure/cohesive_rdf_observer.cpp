@@ -39,8 +39,8 @@ double moment_integral(const HamakerCohesion& c, double r_lo, double r_hi) {
 
 }  // namespace
 
-CohesiveRdfObserver::CohesiveRdfObserver(const HamakerCohesion& cohesion, double max_overlap_over_d)
-    : cohesion_(cohesion) {
+CohesiveRdfObserver::CohesiveRdfObserver(const HamakerCohesion& cohesion, double max_overlap_over_d, int every)
+    : cohesion_(cohesion), every_(every < 1 ? 1 : every) {
   const double d = cohesion.diameter;
   const double width = 2e-4 * d;
   const int overlap_bins = std::max(1, static_cast<int>(std::ceil(max_overlap_over_d * d / width)));
@@ -61,6 +61,7 @@ CohesiveRdfObserver::CohesiveRdfObserver(const HamakerCohesion& cohesion, double
 
 void CohesiveRdfObserver::observe(const Sample& sample) {
   if (!sample.measuring || !(sample.temperature > 0.0)) return;
+  if ((seen_++ % static_cast<std::uint64_t>(every_)) != 0) return;
   System wrapped = *sample.system;  // the pair search wants positions in the box
   wrap_positions(wrapped);
   const auto& p = wrapped.particles;
@@ -107,6 +108,7 @@ void CohesiveRdfObserver::save_state(CheckpointWriter& out) {
   out.put(series_);
   out.put(samples_);
   out.put(pair_density_);
+  out.put(seen_);
 }
 
 void CohesiveRdfObserver::restore_state(CheckpointReader& in) {
@@ -115,6 +117,7 @@ void CohesiveRdfObserver::restore_state(CheckpointReader& in) {
   in.get(series_);
   in.get(samples_);
   in.get(pair_density_);
+  in.get(seen_);
 }
 
 }  // namespace enskog

@@ -1,5 +1,7 @@
 // y3 from the pair distribution, an independent check of the virial's cohesive part
-// (eq 28): pair distances are binned finely near contact at every measured sample, and
+// (eq 28): pair distances are binned finely near contact at every `every`-th measured
+// sample (measure.cohesive_rdf_every, default 10: at every sample of a run sampled every
+// 100 steps it would cost 11 % of the run), and
 //   y3 = (2 pi (N - 1) / (3 V T)) int r^3 F_vdW(r) g(r) dr
 // is summed bin by bin with g constant across a bin and the force law's exact integral
 // int r^3 F dr over it. That is y3 = (1 / (N T)) sum_b c_b I_b / (r_hi^3 - r_lo^3), c_b
@@ -20,7 +22,8 @@ namespace enskog {
 
 class CohesiveRdfObserver final : public Observer {
  public:
-  CohesiveRdfObserver(const HamakerCohesion& cohesion, double max_overlap_over_d);
+  // Every `every`-th measured sample (a pair search and a copy of the System each).
+  CohesiveRdfObserver(const HamakerCohesion& cohesion, double max_overlap_over_d, int every);
   void observe(const Sample& sample) override;
   void finish(const std::filesystem::path& dir, nlohmann::json& summary) override;
   void save_state(CheckpointWriter& out) override;
@@ -36,6 +39,8 @@ class CohesiveRdfObserver final : public Observer {
   std::vector<double> counts_;  // pairs per bin, summed over the samples
   std::vector<double> series_;  // y3 of each sample
   std::uint64_t samples_ = 0;
+  int every_ = 1;
+  std::uint64_t seen_ = 0;     // measured samples offered
   double pair_density_ = 0.0;  // N (N - 1) / (2 V)
 };
 
