@@ -149,13 +149,16 @@ TEST(CohesionClosure, JsonRoundTripAndRefusals) {
   EXPECT_DOUBLE_EQ(back.material.length_factor, 0.5);
   for (const double phi : {0.1, 0.3})
     EXPECT_DOUBLE_EQ(back.y3(phi, 3e-10, 1.0, 7e4, 8e-6), closure.y3(phi, 3e-10, 1.0, 7e4, 8e-6));
-  // p_s = n T (1 + 2 (1 + e) phi g0 + y3).
+  // p_s = n T (1 + 2 (1 + e) phi g0 e^(2w) + P(phi) y3_tail): y3's contact part is not in it.
   const double phi = 0.3;
   const double n = phi / (std::numbers::pi * 8.0 / 6.0);
-  EXPECT_NEAR(
-      closure.solids_pressure(phi, 1.5, 0.9, 3e-10, 7e4, 8e-6),
-      n * 1.5 * (1.0 + 3.8 * phi * theory::carnahan_starling_g0(phi) + closure.y3(phi, 3e-10, 1.5, 7e4, 8e-6, 0.9)),
-      1e-14);
+  const double g0 = theory::carnahan_starling_g0(phi);
+  const double a = 3e-10 * 0.5 * 2.0 / 12.0;  // the derjaguin convention
+  const double tail = -(4.0 * phi * g0 * a / (1.5 * 6.4e-11)) * (1.6e-5 - 6.4e-11 / 0.2);
+  EXPECT_NEAR(closure.solids_pressure(phi, 1.5, 0.9, 3e-10, 7e4, 8e-6),
+              n * 1.5 * (1.0 + 3.8 * phi * g0 * std::exp(2.0 * a / (8e-6 * 1.5)) + tail * (0.99 + 0.03 * phi)), 1e-13);
+  EXPECT_GT(closure.solids_pressure(phi, 1.5, 0.9, 3e-10, 7e4, 8e-6),
+            n * 1.5 * (1.0 + 3.8 * phi * g0 + closure.y3(phi, 3e-10, 1.5, 7e4, 8e-6, 0.9)));
   nlohmann::json bad = analysis::to_json(closure);
   bad["name"] = "eq32";
   try {

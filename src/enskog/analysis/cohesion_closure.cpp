@@ -56,10 +56,12 @@ double CohesionClosure::y3(double phi, double hamaker, double temperature, doubl
 
 double CohesionClosure::solids_pressure(double phi, double temperature, double restitution, double hamaker,
                                         double stiffness, double z0) const {
+  // Not eq 30 plus y3: the spring cancels the contact part of y3 (theory/cohesive_virial.hpp).
   const double d = material.diameter;
   const double n = phi / (std::numbers::pi * d * d * d / 6.0);
-  const double y_contact = theory::inelastic_y(phi, theory::carnahan_starling_g0(phi), restitution);
-  return n * temperature * (1.0 + y_contact + y3(phi, hamaker, temperature, stiffness, z0, restitution));
+  const auto parts = contact_model_parts(material, phi, hamaker, temperature, stiffness, z0, restitution);
+  const double y_collisions = theory::inelastic_y(phi, theory::carnahan_starling_g0(phi), restitution) * parts.edge;
+  return n * temperature * (1.0 + y_collisions + parts.tail * correction(coefficients, phi));
 }
 
 CohesionClosure fit_cohesion_closure(std::span<const CohesionPoint> points, int degree,
@@ -95,7 +97,8 @@ CohesionClosure fit_cohesion_closure(std::span<const CohesionPoint> points, int 
   }
   closure.fit = fit_linear(design, y, sigma, "closure.points");
   closure.coefficients.assign(closure.fit.coefficients.begin(), closure.fit.coefficients.begin() + degree + 1);
-  closure.bound_fraction = bound_matters ? closure.fit.coefficients.back() : 0.0;
+  // Not fitted where no point has bound pairs: the equilibrium count.
+  closure.bound_fraction = bound_matters ? closure.fit.coefficients.back() : 1.0;
   closure.bound_fraction_error = bound_matters ? closure.fit.standard_errors.back() : 0.0;
   return closure;
 }
@@ -116,6 +119,7 @@ nlohmann::json to_json(const CohesionClosure& closure) {
   j["coefficients"] = closure.coefficients;
   j["bound_pair_fraction"] = closure.bound_fraction;
   j["bound_pair_fraction_error"] = closure.bound_fraction_error;
+  j["bound_pair_fraction_fitted"] = closure.bound_fraction_error > 0.0;
   j["material"] = {{"diameter", closure.material.diameter},
                    {"density", closure.material.density},
                    {"cohesion_range", closure.material.cohesion_range},

@@ -5,7 +5,8 @@
 //
 //   y3 = y3_binary(phi, g0_CS(phi), A, T, K, e, Z0) sum_k c_k phi^k + beta y3_bound(...),
 //
-// and the solids pressure of eq 30 with it, p_s = n T (1 + 2 (1 + e) phi g0 + y3). The
+// and the solids pressure with it, p_s = n T (1 + 2 (1 + e) phi g0 e^(2w) + P(phi) y3_tail):
+// not eq 30 plus y3, since the spring cancels y3's contact part (theory/cohesive_virial.hpp). The
 // closure is dimensionally consistent: in reduced units (d = 2, rho_p = 1) or in SI
 // (d in m, rho_p in kg/m^3, A in J, K in N/m, Z0 and the range in m, T = m Theta in J).
 // t_c is the spring-dashpot contact's duration (contact/spring_dashpot.hpp) at the
@@ -48,7 +49,7 @@ struct CohesionClosure {
   // y3 at phi for temperature T (energy), stiffness K, restitution e, inner cut-off Z0.
   [[nodiscard]] double y3(double phi, double hamaker, double temperature, double stiffness, double z0,
                           double restitution = 1.0) const;
-  // p_s = n T (1 + 2 (1 + e) phi g0 + y3), n = phi / (pi d^3 / 6).
+  // p_s = n T (1 + 2 (1 + e) phi g0 e^(2w) + P(phi) y3_tail), n = phi / (pi d^3 / 6).
   [[nodiscard]] double solids_pressure(double phi, double temperature, double restitution, double hamaker,
                                        double stiffness, double z0) const;
 };

@@ -43,7 +43,8 @@ RunObservers make_run_observers(const RunConfig& config, const System& system, c
   }
   if (m.bond_order_interval > 0.0) observers.all.push_back(std::make_unique<BondOrderObserver>(m.bond_order_interval));
   // y3 from the pair distribution beside the virial's, wherever there is cohesion.
-  if (!config.hard() && config.contact.hamaker > 0.0 && m.cohesive_rdf_every > 0)
+  // Not sheared: the cell search finds pairs through unsheared images only.
+  if (!config.hard() && config.contact.hamaker > 0.0 && m.cohesive_rdf_every > 0 && config.shear.rate == 0.0)
     observers.all.push_back(
         std::make_unique<CohesiveRdfObserver>(make_contact_law(config.contact, system.mass, system.diameter).cohesion,
                                               config.run.max_overlap, static_cast<int>(m.cohesive_rdf_every)));

@@ -7,8 +7,9 @@
 //   usr_properties_enskog.f, the body of MFiX's USR_PROP_Mus user hook that sets P_S;
 // - "openfoam": an OpenFOAM v1912 granularPressureModel (EnskogCohesive) and radialModel
 //   (EnskogCarnahanStarling) with Make/files and Make/options, for the kineticTheory of
-//   multiphaseEulerFoam / twoPhaseEulerFoam.
-// Every format writes the same formula with the coefficients to 17 significant digits;
+//   twoPhaseEulerFoam.
+// Every format writes the same y3 and solids pressure (which is not eq 30 plus y3:
+// analysis/cohesion_closure.hpp) with the coefficients to 17 significant digits;
 // the functions take the closure's material (d, rho_p, Z_max, convention) as fitted, and a
 // second variant (suffix _material, or keyword arguments in Python) takes them as
 // arguments, so SI values can be used: the closure is dimensionally consistent.

@@ -42,7 +42,8 @@ constexpr const char* kCHeader = R"(/* enskog_closure.h: the cohesion closure of
  *
  *   @FORMULA@
  *
- * and the solids pressure p_s = n T (1 + 2 (1 + e) phi g0 + y3), n = phi / (pi d^3 / 6).
+ * and the solids pressure p_s = n T (1 + 2 (1 + e) phi g0 e^(2w) + P(phi) y3_tail), n = phi / (pi d^3 / 6):
+ * not eq 30 plus y3, since the spring cancels y3's contact part; y3_tail = Y (2 Z0 - Z0^2 / Z_max).
  * @VALIDITY@.
  * Units: any consistent set. The functions without suffix use the material the closure
  * was fitted with (enskog's reduced units: d = 2, rho_p = 1); the _material ones take d,
@@ -68,6 +69,15 @@ static inline double enskog_closure_g0(double phi) {
   return (1.0 - 0.5 * phi) / (u * u * u);
 }
 
+/* 2 - e^(s^2) erfc(s), with the asymptotic series where e^(s^2) would overflow. */
+static inline double enskog_closure_binary_factor(double s) {
+  if (s > 26.0) {
+    const double inv2 = 1.0 / (2.0 * s * s);
+    return 2.0 - (1.0 - inv2 * (1.0 - 3.0 * inv2 * (1.0 - 5.0 * inv2))) / (s * sqrt(enskog_closure_pi));
+  }
+  return 2.0 - exp(s * s) * erfc(s);
+}
+
 /* Duration of a binary spring-dashpot contact of reduced mass m / 2. */
 static inline double enskog_closure_contact_time(double stiffness, double restitution, double mass) {
   const double pi = enskog_closure_pi;
@@ -86,7 +96,7 @@ static inline double enskog_closure_y3_material(double phi, double hamaker, doub
   const double w = a / (z0 * temperature);
   const double s = (a / (z0 * z0)) / sqrt(2.0 * stiffness * temperature);
   const double edge = exp(2.0 * w);
-  const double binary = 2.0 - exp(s * s) * erfc(s);
+  const double binary = enskog_closure_binary_factor(s);
   const double bound = 2.0 * expm1(s * s);
   const double lc = enskog_closure_contact_time(stiffness, restitution, mass) * sqrt(temperature / (pi * mass));
   const double tail = 2.0 * z0 - z0 * z0 / cohesion_range;
@@ -108,10 +118,16 @@ static inline double enskog_closure_solids_pressure_material(double phi, double 
                                                              double diameter, double density,
                                                              double cohesion_range) {
   const double n = phi / (enskog_closure_pi * diameter * diameter * diameter / 6.0);
-  const double y_contact = 2.0 * (1.0 + restitution) * phi * enskog_closure_g0(phi);
-  return n * temperature *
-         (1.0 + y_contact + enskog_closure_y3_material(phi, hamaker, temperature, stiffness, z0, restitution,
-                                                       diameter, density, cohesion_range));
+  const double a = hamaker * enskog_closure_length_factor * diameter / 12.0;
+  const double edge = exp(2.0 * a / (z0 * temperature));
+  const double y_collisions = 2.0 * (1.0 + restitution) * phi * enskog_closure_g0(phi) * edge;
+  const double tail = -(4.0 * phi * enskog_closure_g0(phi) * a / (temperature * z0 * z0)) *
+                      (2.0 * z0 - z0 * z0 / cohesion_range);
+  double correction = 0.0;
+  for (int k = ENSKOG_CLOSURE_NCOEF - 1; k >= 0; --k) correction = correction * phi + enskog_closure_coefficients[k];
+  (void)stiffness;
+  (void)density;
+  return n * temperature * (1.0 + y_collisions + tail * correction);
 }
 
 static inline double enskog_closure_solids_pressure(double phi, double temperature, double restitution,
@@ -128,7 +144,8 @@ constexpr const char* kPythonModule = R"LIT("""The cohesion closure of enskog @V
 
     @FORMULA@
 
-and the solids pressure p_s = n T (1 + 2 (1 + e) phi g0 + y3), n = phi / (pi d^3 / 6).
+and the solids pressure p_s = n T (1 + 2 (1 + e) phi g0 e^(2w) + P(phi) y3_tail), n = phi / (pi d^3 / 6):
+not eq 30 plus y3, since the spring cancels y3's contact part; y3_tail = Y (2 Z0 - Z0^2 / Z_max).
 @VALIDITY@.
 
 In the paper's reduced units by default (radius 1, particle density 1, vdW range 0.1 d,
@@ -154,6 +171,14 @@ def g0(phi):
     return (1.0 - 0.5 * phi) / (u * u * u)
 
 
+def binary_factor(s):
+    """2 - e^(s^2) erfc(s), with the asymptotic series where e^(s^2) would overflow."""
+    if s > 26.0:
+        inv2 = 1.0 / (2.0 * s * s)
+        return 2.0 - (1.0 - inv2 * (1.0 - 3.0 * inv2 * (1.0 - 5.0 * inv2))) / (s * math.sqrt(math.pi))
+    return 2.0 - math.exp(s * s) * math.erfc(s)
+
+
 def contact_time(stiffness, restitution, mass):
     """Duration of a binary spring-dashpot contact of reduced mass m / 2."""
     m_eff = 0.5 * mass
@@ -170,7 +195,7 @@ def y3(phi, hamaker, temperature, stiffness, z0=8e-6, restitution=1.0, diameter=
     w = a / (z0 * temperature)
     s = (a / (z0 * z0)) / math.sqrt(2.0 * stiffness * temperature)
     edge = math.exp(2.0 * w)
-    binary = 2.0 - math.exp(s * s) * math.erfc(s)
+    binary = binary_factor(s)
     bound = 2.0 * math.expm1(s * s)
     lc = contact_time(stiffness, restitution, mass) * math.sqrt(temperature / (math.pi * mass))
     tail = 2.0 * z0 - z0 * z0 / cohesion_range
@@ -183,11 +208,16 @@ def y3(phi, hamaker, temperature, stiffness, z0=8e-6, restitution=1.0, diameter=
 
 def solids_pressure(phi, temperature, restitution, hamaker, stiffness, z0=8e-6, diameter=DIAMETER,
                     density=DENSITY, cohesion_range=COHESION_RANGE):
-    """p_s = n T (1 + 2 (1 + e) phi g0 + y3)."""
+    """p_s = n T (1 + 2 (1 + e) phi g0 e^(2w) + P(phi) y3_tail)."""
     n = phi / (math.pi * diameter ** 3 / 6.0)
-    y_contact = 2.0 * (1.0 + restitution) * phi * g0(phi)
-    return n * temperature * (1.0 + y_contact + y3(phi, hamaker, temperature, stiffness, z0, restitution, diameter,
-                                                   density, cohesion_range))
+    a = hamaker * LENGTH_FACTOR * diameter / 12.0
+    edge = math.exp(2.0 * a / (z0 * temperature))
+    y_collisions = 2.0 * (1.0 + restitution) * phi * g0(phi) * edge
+    tail = -(4.0 * phi * g0(phi) * a / (temperature * z0 * z0)) * (2.0 * z0 - z0 * z0 / cohesion_range)
+    correction = 0.0
+    for c in reversed(COEFFICIENTS):
+        correction = correction * phi + c
+    return n * temperature * (1.0 + y_collisions + tail * correction)
 )LIT";
 
 }  // namespace

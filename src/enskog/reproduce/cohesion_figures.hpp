@@ -46,6 +46,7 @@ struct CohesionRun {
   double predicted = 0.0;            // binary + bound: the equilibrium count of contacts
   Estimate ratio;                    // measured y3 / predicted
   Estimate y;
+  Estimate y3_from_rdf;  // y3 from the finely binned g(r), the independent route
   Estimate s_kmin, largest_cluster, local_temperature;
   double s_kmin_fluid = 0.0;   // Percus-Yevick S at the box's k_min
   double contact_drift = 0.0;  // second half of the contacts over the first, less 1

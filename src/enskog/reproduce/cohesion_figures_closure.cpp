@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numbers>
 #include <vector>
 
 #include "enskog/analysis/power_fit.hpp"
@@ -152,10 +153,45 @@ FigureReport cohesion_closure(const CohesionContext& c, nlohmann::json& closure)
                                "The map's points (T = 1, K = 7e4, e = 1); lines: the recommended closure.");
   const bool fits_its_data = have && recommended.fit.reduced_chi_squared <= 2.0;
   r.findings.push_back(
-      {"the closure from contacts times c0 + c1 phi + ..., fitted on the homogeneous elastic fluid "
-       "points, describes its data (chi2/dof <= 2)",
+      {"the closure from contacts, (c0 + c1 phi + ...) y3_binary + beta y3_bound, fitted on the homogeneous elastic "
+       "fluid points with s <= 0.5, describes its data (chi2/dof <= 2)",
        have ? text : "(too few points)", fits_its_data ? Verdict::reproduced : Verdict::not_reproduced});
   r.findings.push_back({"the paper's eq 32 (y3 = C3 phi^3 + C4 phi^4) on the same points", paper_text, Verdict::shown});
+  // What cohesion does to the pressure: y(A) - y(weakest A) at each phi, against the
+  // closure's p_s / (n T) - 1 at the same A and T less at the weakest, and against y3.
+  std::string pressure_text;
+  int pressure_points = 0;
+  int pressure_agree = 0;
+  if (have) {
+    for (const double phi : c.study.phis) {
+      const CohesionRun base = read_cohesion_run(c.results, map_name(c.study.map_hamaker.front(), phi));
+      if (!base.ok || phi > kFluidPhiMax + 1e-9) continue;
+      const auto y_closure = [&](const CohesionRun& run) {
+        const auto& q = run.point;
+        const double n = 6.0 * phi / (std::numbers::pi * std::pow(run.material.diameter, 3));
+        return recommended.solids_pressure(phi, q.temperature, q.restitution, q.hamaker, q.stiffness, q.z0) /
+                   (n * q.temperature) -
+               1.0;
+      };
+      for (std::size_t k = 1; k < c.study.map_hamaker.size(); ++k) {
+        const CohesionRun run = read_cohesion_run(c.results, map_name(c.study.map_hamaker[k], phi));
+        if (!run.ok || !run.homogeneous || run.s > kClosureSMax) continue;
+        const double measured = run.y.mean - base.y.mean;
+        const double sigma = std::hypot(run.y.err, base.y.err);
+        const double closure_change = y_closure(run) - y_closure(base);
+        ++pressure_points;
+        pressure_agree += std::abs(measured - closure_change) <= 3.0 * sigma ? 1 : 0;
+        pressure_text += fmt::format("phi {:.2f}, A = {:.2g}: {:+.3f} ± {:.3f} (closure {:+.4f}, y3 {:+.3f}); ", phi,
+                                     run.point.hamaker, measured, sigma, closure_change, run.point.y3);
+      }
+    }
+  }
+  r.findings.push_back(
+      {"cohesion changes y as the closure's solids pressure says, within 3 combined standard errors "
+       "(homogeneous points with s <= 0.5, phi <= 0.45): the spring cancels y3's contact part, so "
+       "y3 is not added to eq 30",
+       fmt::format("{} of {}; ", pressure_agree, pressure_points) + pressure_text,
+       pressure_points > 0 && pressure_agree == pressure_points ? Verdict::reproduced : Verdict::not_reproduced});
   return r;
 }
 

@@ -83,6 +83,7 @@ CohesionRun read_cohesion_run(const Results& results, const std::string& name) {
   r.predicted = parts.binary + parts.bound;
   r.ratio = {p.y3 / r.predicted, p.y3_err / std::abs(r.predicted)};
   r.y = results.get(name, "y");
+  r.y3_from_rdf = results.get(name, "y_cohesive_from_rdf");
   const auto& st = o->summary["structure"];
   r.s_kmin = estimate_of(st["s_kmin"]);
   r.largest_cluster = estimate_of(st["largest_cluster_fraction"]);
@@ -113,6 +114,9 @@ FigureReport cohesion_against_closure(const CohesionContext& c) {
           "bottom left",
           {}};
   ToleranceCheck fluid(0.05);
+  int rdf_points = 0;
+  int rdf_agree = 0;
+  double rdf_worst = 0.0;
   ToleranceCheck scaling(0.05);
   std::string fluid_text, binding_text, dense_text, scaling_text;
   int color = 1;
@@ -125,6 +129,13 @@ FigureReport cohesion_against_closure(const CohesionContext& c) {
       table.add(r.homogeneous ? series : "inhomogeneous", {r.s, r.ratio.mean, r.ratio.err, phi, r.w});
       any = any || r.homogeneous;
       if (!r.homogeneous) continue;
+      if (r.y3_from_rdf.ok()) {
+        const double sigma = std::hypot(r.y3_from_rdf.err, r.point.y3_err);
+        const double pull = (r.y3_from_rdf.mean - r.point.y3) / sigma;
+        ++rdf_points;
+        rdf_agree += std::abs(pull) <= 3.0 ? 1 : 0;
+        rdf_worst = std::abs(pull) > std::abs(rdf_worst) ? pull : rdf_worst;
+      }
       if (phi > 0.45 + 1e-9) {
         dense_text += fmt::format("{:.2f}/{:.0e}: {}; ", phi, a, pm(r.ratio));
       } else if (r.s <= 0.5) {
@@ -171,6 +182,12 @@ FigureReport cohesion_against_closure(const CohesionContext& c) {
        "5 % at every homogeneous elastic point with phi <= 0.45 and s <= 0.5 (phi / A: measured / "
        "closure)",
        fluid.summary() + "; " + fluid_text, fluid.verdict()});
+  r.findings.push_back(
+      {"y3 from the finely binned g(r) agrees with the virial's within 3 combined standard errors "
+       "(homogeneous map points)",
+       fmt::format("{} of {} agree; the largest deviation is {:+.2f} standard errors", rdf_agree, rdf_points,
+                   rdf_worst),
+       rdf_points > 0 && rdf_agree == rdf_points ? Verdict::reproduced : Verdict::not_reproduced});
   r.findings.push_back(
       {"its scaling with T and K (y3 ~ T^-1/2 K^-1/2 at weak cohesion, through B beyond) holds "
        "within 5 %",
@@ -267,10 +284,12 @@ FigureReport cohesion_map(const CohesionContext& c, nlohmann::json& closure) {
                                               "the measured run within {} plus 3 standard errors of the first half's",
                                               kHomogeneityFactor, kSteadyTolerance)},
                     {"points", map}};
-  FigureReport r = draw_report(c.dir, Figure{2, {p, by_s}}, "The map of the homogeneous state",
-                               "The points of Figs 1, 3 and 5; elastic unless stated in closure.json's map. "
-                               "Criterion: homogeneous while S(k_min) < 2 S_PY(k_min) and the number of contacts is "
-                               "steady (its second half within 10 % plus 3 standard errors of its first).");
+  FigureReport r =
+      draw_report(c.dir, Figure{2, {p, by_s}}, "The map of the homogeneous state",
+                  "The map's points, the w scan at phi = 0.3 (to the lowest T) and the stiff contact; all elastic "
+                  "(Fig 5 has the inelastic ones). "
+                  "Criterion: homogeneous while S(k_min) < 2 S_PY(k_min) and the number of contacts is "
+                  "steady (its second half within 10 % plus 3 standard errors of its first).");
   r.findings.push_back({"where the homogeneous state holds, by phi (elastic, K = 7e4, T = 1)", text, Verdict::shown});
   r.findings.push_back(
       {"the homogeneous state fails between these contact cohesion numbers s (elastic points): the saturated "
@@ -320,10 +339,10 @@ FigureReport cohesion_structure(const CohesionContext& c) {
           {}};
   y.curves.push_back(line_curve(file, "drift", "", 4, "errorbars"));
   table.write(c.dir / file);
-  FigureReport r = draw_report(
-      c.dir, Figure{3, {a, b, y}}, fmt::format("Structure against w at phi = {:.2f}", c.study.scan_phi),
-      "Elastic, rescaled; T = 1 but for the two largest w (the largest A at T = 0.1 and 0.01). Clusters: particles "
-      "joined by pairs within the vdW range d + 0.1 d; local T in 27 cells about their mean velocity.");
+  FigureReport r =
+      draw_report(c.dir, Figure{3, {a, b, y}}, fmt::format("Structure against w at phi = {:.2f}", c.study.scan_phi),
+                  "Elastic, rescaled; T = 1 but for the largest w (the largest A at lower T). Clusters: particles "
+                  "joined by pairs within the vdW range d + 0.1 d; local T in 27 cells about their mean velocity.");
   r.findings.push_back({"the structure from weak to agglomerating cohesion", text, Verdict::shown});
   return r;
 }

@@ -16,10 +16,11 @@ double contact_cohesion_number(double hamaker_length_over_12, double inner_cutof
 }
 
 double binary_contact_factor(double s) {
-  // e^(s^2) erfc(s) overflows beyond s ~ 26; its asymptotic series is exact to 1e-16 there.
-  if (s > 20.0) {
+  // e^(s^2) erfc(s) overflows beyond s ~ 26.6; its asymptotic series, to the fourth term,
+  // is within 1e-12 of it there.
+  if (s > 26.0) {
     const double inv2 = 1.0 / (2.0 * s * s);
-    return 2.0 - (1.0 - inv2 + 3.0 * inv2 * inv2) / (s * std::sqrt(std::numbers::pi));
+    return 2.0 - (1.0 - inv2 * (1.0 - 3.0 * inv2 * (1.0 - 5.0 * inv2))) / (s * std::sqrt(std::numbers::pi));
   }
   return 2.0 - std::exp(s * s) * std::erfc(s);
 }
@@ -34,7 +35,8 @@ CohesiveVirialParts cohesive_virial_parts(const CohesiveVirialInputs& in) {
   const double edge = std::exp(2.0 * a / (z0 * in.temperature));  // e^(2w)
   const double prefactor = -(4.0 * in.phi * in.g0 * a / (in.temperature * z0 * z0));
   const double tail = 2.0 * z0 - z0 * z0 / in.outer_range;
-  return {prefactor * (lc * edge * binary_contact_factor(s) + tail), prefactor * lc * edge * bound_pair_factor(s)};
+  return {prefactor * (lc * edge * binary_contact_factor(s) + tail), prefactor * lc * edge * bound_pair_factor(s),
+          prefactor * tail, edge};
 }
 
 double cohesive_virial_from_contacts(const CohesiveVirialInputs& in, double bound_fraction) {

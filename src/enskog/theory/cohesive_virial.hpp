@@ -28,7 +28,17 @@
 //   B_bound = 2 (e^(s^2) - 1), so that B_binary + B_bound = e^(s^2) erfc(-s), the
 //   Boltzmann count.
 // A gas holds a fraction beta of the bound pairs that equilibrium would (0: none, 1: all):
-// B = B_binary + beta B_bound. All this holds while the cohesion does not change g(r)
+// B = B_binary + beta B_bound.
+//
+// y3 is not what cohesion does to the pressure: inside the overlap the spring pushes
+// back against the pull, and for an elastic binary contact their joint impulse is still
+// 2 m_eff v (for a bound pair the mean net force is zero; in equilibrium
+// int (K delta - F_s) e^(-(K delta^2/2 - F_s delta)/T) d delta = T whatever F_s). The
+// contact part of y3 is cancelled by a larger spring virial; what remains is the hard-
+// sphere collisional pressure with the contact value raised by e^(2w), and the tail:
+//   y = 2 (1 + e) phi g0 e^(2w) + y3_tail,   y3_tail = -(4 phi g0 a / (T Z0^2)) (2 Z0 - Z0^2 / Z_max),
+// less what bound pairs take from the pressure (a pair that moves as one), which this
+// does not count. All this holds while the cohesion does not change g(r)
 // beyond contact and the gas stays a homogeneous fluid; t_c and g0 are arguments, so any
 // contact law's duration and any g0 closure can be used.
 #pragma once
@@ -59,11 +69,13 @@ double contact_cohesion_number(double hamaker_length_over_12, double inner_cutof
 double binary_contact_factor(double s);
 double bound_pair_factor(double s);
 
-// The two parts of y3: the binary collisions with the tail, and the bound pairs at
-// beta = 1 (both negative for a > 0).
+// The parts of y3: the binary collisions with the tail, the bound pairs at beta = 1
+// (both negative for a > 0), and the tail alone (in binary too); edge = e^(2w).
 struct CohesiveVirialParts {
   double binary = 0.0;
   double bound = 0.0;
+  double tail = 0.0;
+  double edge = 1.0;
 };
 CohesiveVirialParts cohesive_virial_parts(const CohesiveVirialInputs& in);
 
