@@ -6,12 +6,14 @@
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <fstream>
 #include <sstream>
 
 #include "../test_support.hpp"
 #include "enskog/analysis/cohesion_closure.hpp"
+#include "enskog/contact/hamaker.hpp"
 #include "enskog/core/error.hpp"
 #include "enskog/export/closure_export.hpp"
 
@@ -128,6 +130,57 @@ for line in open("cases.txt"):
     print(repr(c.y3(phi, a, t, k, restitution=e)), repr(c.solids_pressure(phi, t, e, a, k)))
 )";
   expect_matches_library(run_shell("cd '" + dir.string() + "' && python3 check.py"), "Python");
+}
+
+// The _material variants in SI with the Derjaguin convention: a 50 um powder of
+// 1500 kg/m^3, A = 1e-19 J, K = 100 N/m, Z0 = 0.4 nm, the vdW range 5 um, T = m Theta.
+TEST(ClosureExport, MaterialVariantsAgreeInSiWithTheDerjaguinConvention) {
+  analysis::CohesionClosure closure = test_closure();
+  closure.material = {5e-5, 1500.0, 5e-6, hamaker_length_factor("derjaguin")};
+  const auto dir = testing::fresh_test_dir("closure_si");
+  write_closure_code(make_closure_code(closure, "c", "test"), dir / "c");
+  write_closure_code(make_closure_code(closure, "python", "test"), dir / "py");
+  const double mass = closure.material.mass();
+  std::string cases;
+  std::vector<std::array<double, 3>> points;  // phi, Theta, e
+  for (const double phi : {0.05, 0.2, 0.4})
+    for (const double theta : {1e-3, 1e-2})
+      for (const double e : {1.0, 0.9}) points.push_back({phi, theta, e});
+  for (const auto& p : points) cases += fmt::format("{:.17g} {:.17g} {:.17g}\n", p[0], mass * p[1], p[2]);
+  std::ofstream(dir / "cases.txt") << cases;
+  std::ofstream(dir / "c" / "main.c") << R"(#include <stdio.h>
+#include "enskog_closure.h"
+int main(void) {
+  double phi, t, e;
+  FILE* f = fopen("../cases.txt", "r");
+  while (fscanf(f, "%lf %lf %lf", &phi, &t, &e) == 3)
+    printf("%.17g %.17g\n", enskog_closure_y3_material(phi, 1e-19, t, 100.0, 4e-10, e, 5e-5, 1500.0, 5e-6),
+           enskog_closure_solids_pressure_material(phi, t, e, 1e-19, 100.0, 4e-10, 5e-5, 1500.0, 5e-6));
+  return 0;
+}
+)";
+  std::ofstream(dir / "py" / "check.py") << R"(import enskog_closure as c
+for line in open("../cases.txt"):
+    phi, t, e = map(float, line.split())
+    m = dict(diameter=5e-5, density=1500.0, cohesion_range=5e-6)
+    print(repr(c.y3(phi, 1e-19, t, 100.0, 4e-10, e, **m)), repr(c.solids_pressure(phi, t, e, 1e-19, 100.0, 4e-10, **m)))
+)";
+  run_shell("cd '" + (dir / "c").string() + "' && gcc -std=c99 -Wall -Werror -O2 main.c -o main -lm");
+  for (const std::string& out : {run_shell("cd '" + (dir / "c").string() + "' && ./main"),
+                                 run_shell("cd '" + (dir / "py").string() + "' && python3 check.py")}) {
+    std::istringstream in(out);
+    for (const auto& p : points) {
+      double y3 = 0.0;
+      double ps = 0.0;
+      ASSERT_TRUE(in >> y3 >> ps) << out;
+      const double t = mass * p[1];
+      const double want_y3 = closure.y3(p[0], 1e-19, t, 100.0, 4e-10, p[2]);
+      const double want_ps = closure.solids_pressure(p[0], t, p[2], 1e-19, 100.0, 4e-10);
+      EXPECT_NEAR(y3, want_y3, 1e-12 * std::abs(want_y3)) << "phi = " << p[0] << " Theta = " << p[1];
+      EXPECT_NEAR(ps, want_ps, 1e-12 * std::abs(want_ps)) << "phi = " << p[0] << " Theta = " << p[1];
+      EXPECT_LT(y3, 0.0);
+    }
+  }
 }
 
 TEST(ClosureExport, OpenFoamClassesCarryTheCoefficients) {
