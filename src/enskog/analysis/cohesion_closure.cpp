@@ -22,7 +22,6 @@ theory::CohesiveVirialParts contact_model_parts(const CohesionMaterial& material
   in.phi = phi;
   in.g0 = theory::carnahan_starling_g0(phi);
   in.hamaker_length_over_12 = hamaker * material.length_factor * material.diameter / 12.0;
-  in.diameter = material.diameter;
   in.mass = m;
   in.temperature = temperature;
   in.stiffness = stiffness;

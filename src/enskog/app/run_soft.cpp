@@ -31,6 +31,14 @@ int threads_to_use(std::int64_t requested, std::size_t particles) {
 // random-acceleration amplitude far too large.
 constexpr double temperature_explosion_factor = 100.0;
 
+// An overlap beyond run.max_overlap, found at a sample or by the engine's per-step check.
+[[noreturn]] void throw_overlap(double time, double overlap_over_d, double max_overlap) {
+  throw Error(
+      fmt::format("run unstable at t = {:.4f}: overlap {:.3g} d exceeds run.max_overlap = {:.3g} d; "
+                  "contact.stiffness too low for the temperature, or cohesion too strong",
+                  time, overlap_over_d, max_overlap));
+}
+
 void check_stability(const Sample& sample, const ThermoRow& row, double max_overlap, double target_temperature) {
   if (!std::isfinite(row.temperature) || !std::isfinite(row.y)) {
     throw Error(
@@ -38,12 +46,7 @@ void check_stability(const Sample& sample, const ThermoRow& row, double max_over
                     "likely run.dt too large for contact.stiffness",
                     sample.time));
   }
-  if (row.max_overlap_over_d > max_overlap) {
-    throw Error(
-        fmt::format("run unstable at t = {:.4f}: overlap {:.3g} d exceeds run.max_overlap = {:.3g} d; "
-                    "contact.stiffness too low for the temperature, or cohesion too strong",
-                    sample.time, row.max_overlap_over_d, max_overlap));
-  }
+  if (row.max_overlap_over_d > max_overlap) throw_overlap(sample.time, row.max_overlap_over_d, max_overlap);
   if (row.temperature > temperature_explosion_factor * target_temperature) {
     throw Error(
         fmt::format("run unstable at t = {:.4f}: temperature {:.3g} exceeds {:g} times the target {:g}; "
@@ -59,10 +62,7 @@ void check_stability(const Sample& sample, const ThermoRow& row, double max_over
         fmt::format("run unstable at t = {:.4f}: non-finite kinetic energy; likely run.dt too large for "
                     "contact.stiffness",
                     bad.time));
-  throw Error(
-      fmt::format("run unstable at t = {:.4f}: overlap {:.3g} d exceeds run.max_overlap = {:.3g} d; "
-                  "contact.stiffness too low for the temperature, or cohesion too strong",
-                  bad.time, bad.overlap / diameter, config.run.max_overlap));
+  throw_overlap(bad.time, bad.overlap / diameter, config.run.max_overlap);
 }
 
 }  // namespace

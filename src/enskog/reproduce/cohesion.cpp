@@ -17,7 +17,7 @@ ReproduceResult reproduce_cohesion(const ReproduceOptions& options) {
   plan.mode = study.mode;
   plan.points = cohesion_points(study);
   plan.figures = [&](const Results& results, nlohmann::json& closure) {
-    const CohesionContext context{study, results, options.out_dir};
+    const CohesionContext context{study, results, options.out_dir, {}};
     closure["study"] = "enskog reproduce cohesion";
     std::vector<FigureReport> figures;
     figures.push_back(cohesion_against_closure(context));

@@ -11,6 +11,7 @@
 #pragma once
 
 #include <filesystem>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <string>
 
@@ -20,12 +21,6 @@
 #include "enskog/reproduce/report.hpp"
 
 namespace enskog::reproduce::detail {
-
-struct CohesionContext {
-  const CohesionStudy& study;
-  const Results& results;
-  std::filesystem::path dir;
-};
 
 // A gas is a homogeneous steady state (the kinetic theory's premise) while
 // - its density fluctuations at the box's smallest wave vector stay those of a fluid:
@@ -57,6 +52,16 @@ struct CohesionRun {
   [[nodiscard]] double s_kmin_over_fluid() const { return s_kmin.mean / s_kmin_fluid; }
   // The fraction of the equilibrium bound pairs the measured y3 implies.
   [[nodiscard]] double implied_bound_fraction() const { return (point.y3 - binary) / bound; }
+};
+
+struct CohesionContext {
+  const CohesionStudy& study;
+  const Results& results;
+  std::filesystem::path dir;
+  // read_cohesion_run of a point, read once (its summary and timeseries.csv) however many
+  // figures ask.
+  [[nodiscard]] const CohesionRun& run(const std::string& name) const;
+  mutable std::map<std::string, CohesionRun> runs_read;
 };
 
 CohesionRun read_cohesion_run(const Results& results, const std::string& name);

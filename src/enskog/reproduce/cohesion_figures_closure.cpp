@@ -37,7 +37,7 @@ std::vector<CohesionRun> fit_runs(const CohesionContext& c, double s_max) {
   names.push_back(stiff_name());
   std::vector<CohesionRun> runs;
   for (const auto& name : names) {
-    CohesionRun r = read_cohesion_run(c.results, name);
+    const CohesionRun& r = c.run(name);
     if (r.ok && r.homogeneous && r.point.phi <= kFluidPhiMax + 1e-9 && r.point.hamaker > 0.0 && r.s <= s_max + 1e-9)
       runs.push_back(std::move(r));
   }
@@ -120,7 +120,7 @@ FigureReport cohesion_closure(const CohesionContext& c, nlohmann::json& closure)
     std::vector<double> phi, y3, err;
     const std::string series = fmt::format("A={:.2g}", a);
     for (const double x : c.study.phis) {
-      const CohesionRun r = read_cohesion_run(c.results, map_name(a, x));
+      const CohesionRun& r = c.run(map_name(a, x));
       if (!r.ok) continue;
       table.add(r.homogeneous ? series : "inhomogeneous", {x, -r.point.y3, r.point.y3_err});
       if (!r.homogeneous || x > kFluidPhiMax + 1e-9) continue;
@@ -164,7 +164,7 @@ FigureReport cohesion_closure(const CohesionContext& c, nlohmann::json& closure)
   int pressure_agree = 0;
   if (have) {
     for (const double phi : c.study.phis) {
-      const CohesionRun base = read_cohesion_run(c.results, map_name(c.study.map_hamaker.front(), phi));
+      const CohesionRun& base = c.run(map_name(c.study.map_hamaker.front(), phi));
       if (!base.ok || phi > kFluidPhiMax + 1e-9) continue;
       const auto y_closure = [&](const CohesionRun& run) {
         const auto& q = run.point;
@@ -174,7 +174,7 @@ FigureReport cohesion_closure(const CohesionContext& c, nlohmann::json& closure)
                1.0;
       };
       for (std::size_t k = 1; k < c.study.map_hamaker.size(); ++k) {
-        const CohesionRun run = read_cohesion_run(c.results, map_name(c.study.map_hamaker[k], phi));
+        const CohesionRun& run = c.run(map_name(c.study.map_hamaker[k], phi));
         if (!run.ok || !run.homogeneous || run.s > kClosureSMax) continue;
         const double measured = run.y.mean - base.y.mean;
         const double sigma = std::hypot(run.y.err, base.y.err);

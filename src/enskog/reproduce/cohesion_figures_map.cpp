@@ -53,6 +53,12 @@ Change contact_drift(const std::filesystem::path& timeseries, double measured_fr
 
 }  // namespace
 
+const CohesionRun& CohesionContext::run(const std::string& name) const {
+  const auto it = runs_read.find(name);
+  if (it != runs_read.end()) return it->second;
+  return runs_read.emplace(name, read_cohesion_run(results, name)).first->second;
+}
+
 CohesionRun read_cohesion_run(const Results& results, const std::string& name) {
   CohesionRun r;
   const auto* o = results.find(name);
@@ -124,7 +130,7 @@ FigureReport cohesion_against_closure(const CohesionContext& c) {
     const std::string series = fmt::format("phi={}", p2(phi));
     bool any = false;
     for (const double a : c.study.map_hamaker) {
-      const CohesionRun r = read_cohesion_run(c.results, map_name(a, phi));
+      const CohesionRun& r = c.run(map_name(a, phi));
       if (!r.ok) continue;
       table.add(r.homogeneous ? series : "inhomogeneous", {r.s, r.ratio.mean, r.ratio.err, phi, r.w});
       any = any || r.homogeneous;
@@ -156,7 +162,7 @@ FigureReport cohesion_against_closure(const CohesionContext& c) {
   for (const double k : c.study.scaling_stiffness) scaling_names.push_back(scaling_stiffness_name(k));
   scaling_names.push_back(stiff_name());
   for (const auto& name : scaling_names) {
-    const CohesionRun r = read_cohesion_run(c.results, name);
+    const CohesionRun& r = c.run(name);
     if (!r.ok) {
       scaling.missing();
       continue;
@@ -240,7 +246,7 @@ FigureReport cohesion_map(const CohesionContext& c, nlohmann::json& closure) {
     double last_homogeneous = 0.0;
     double first_not = 0.0;
     for (const double a : c.study.map_hamaker) {
-      const CohesionRun r = read_cohesion_run(c.results, map_name(a, phi));
+      const CohesionRun& r = c.run(map_name(a, phi));
       if (!r.ok) continue;
       record(r, phi);
       if (r.homogeneous && first_not == 0.0) last_homogeneous = r.w;
@@ -257,7 +263,7 @@ FigureReport cohesion_map(const CohesionContext& c, nlohmann::json& closure) {
   for (const double t : c.study.scan_cold_temperatures) names.push_back(scan_name(c.study.map_hamaker.back(), t));
   names.push_back(stiff_name());
   for (const auto& name : names) {
-    const CohesionRun r = read_cohesion_run(c.results, name);
+    const CohesionRun& r = c.run(name);
     if (!r.ok) continue;
     record(r, r.point.phi);
     extra += fmt::format("{}: w = {:.2g}, s = {:.2f}, {}; ", name, r.w, r.s, r.homogeneous ? "homogeneous" : "not");
@@ -304,11 +310,9 @@ FigureReport cohesion_structure(const CohesionContext& c) {
   const std::string file = "data/fig03.csv";
   LongTable table({"w", "value", "err"});
   std::vector<CohesionRun> runs;
-  for (const double a : c.study.map_hamaker)
-    runs.push_back(read_cohesion_run(c.results, map_name(a, c.study.scan_phi)));
-  for (const double a : c.study.scan_hamaker) runs.push_back(read_cohesion_run(c.results, scan_name(a)));
-  for (const double t : c.study.scan_cold_temperatures)
-    runs.push_back(read_cohesion_run(c.results, scan_name(c.study.map_hamaker.back(), t)));
+  for (const double a : c.study.map_hamaker) runs.push_back(c.run(map_name(a, c.study.scan_phi)));
+  for (const double a : c.study.scan_hamaker) runs.push_back(c.run(scan_name(a)));
+  for (const double t : c.study.scan_cold_temperatures) runs.push_back(c.run(scan_name(c.study.map_hamaker.back(), t)));
   std::erase_if(runs, [](const CohesionRun& r) { return !r.ok; });
   std::sort(runs.begin(), runs.end(), [](const auto& a, const auto& b) { return a.w < b.w; });
   std::string text;
@@ -358,7 +362,7 @@ FigureReport cohesion_inelastic(const CohesionContext& c) {
   for (const double phi : c.study.inelastic_phis) {
     const std::string series = fmt::format("phi={}", p2(phi));
     for (const double a : c.study.inelastic_hamaker) {
-      const CohesionRun r = read_cohesion_run(c.results, inelastic_name(a, phi));
+      const CohesionRun& r = c.run(inelastic_name(a, phi));
       if (!r.ok) continue;
       table.add(series, {r.s, r.ratio.mean, r.ratio.err});
       if (r.homogeneous) weak.add(r.ratio.mean - 1.0, r.ratio.err);

@@ -49,7 +49,6 @@ struct CohesiveVirialInputs {
   double phi = 0.0;
   double g0 = 1.0;                      // contact value of the pair distribution
   double hamaker_length_over_12 = 0.0;  // a = A L / 12 (HamakerCohesion::ad12)
-  double diameter = 2.0;
   double mass = 0.0;
   double temperature = 1.0;    // granular temperature T (energy, k_B = 1)
   double stiffness = 0.0;      // K of the contact spring
