@@ -22,6 +22,7 @@ struct ReproduceArgs {
   bool full = false;
   std::string out;
   int parallel = 0;
+  std::int64_t seed = 1;
   std::vector<double> powers{3.0, 4.0};
   bool force = false;
   bool quiet = false;
@@ -67,6 +68,10 @@ Action add_reproduce_command(CLI::App& app, int argc, char** argv) {
   cmd->add_option("--fit-powers", args->powers, "ye2005: powers of phi in the cohesion closure y3 = sum C_i phi^i")
       ->delimiter(',')
       ->expected(1, 8);
+  cmd->add_option("--seed", args->seed,
+                  "Random seed of the study (default 1, the documented results): every point's seed moves by "
+                  "SEED - 1, so another SEED gives an independent replica")
+      ->check(CLI::Range(std::int64_t{1}, std::int64_t{1} << 40));
   cmd->add_flag("--force", args->force, "Write into a non-empty directory that holds no reproduction");
   cmd->add_flag("--quiet", args->quiet, "No progress output");
   std::string typed = "enskog";
@@ -80,6 +85,7 @@ Action add_reproduce_command(CLI::App& app, int argc, char** argv) {
                                         : std::filesystem::path(args->out);
     options.parallel = args->parallel;
     options.fit_powers = args->powers;
+    options.seed = static_cast<std::uint64_t>(args->seed);
     options.force = args->force;
     options.log = !args->quiet;
     options.progress = !args->quiet && ::isatty(STDERR_FILENO) != 0;

@@ -128,6 +128,7 @@ const std::vector<BadInput> cases = {
     {"TheoryTemperatureNegative", nullptr, "theory viscosity --temperature -1 --out {out}", "--temperature"},
     {"TheoryMassNaN", nullptr, "theory conductivity --mass nan --out {out}", "--mass"},
     {"ReproduceUnknownStudy", nullptr, "reproduce nature2020 --out {out} --quiet", "study"},
+    {"ReproduceSeedZero", nullptr, "reproduce ye2005 --seed 0 --out {out} --quiet", "--seed"},
 };
 // clang-format on
 

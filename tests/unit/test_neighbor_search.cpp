@@ -96,6 +96,38 @@ TEST(VerletList, ThreadedBuildEqualsSerialBuild) {
   }
 }
 
+// The flat view (entries, owners, row_begin) names the same pairs as the rows, for a
+// cell-sorted build, a build from the pair search, and a list restored from a checkpoint.
+void expect_flat_view_matches_rows(const VerletList& list) {
+  ASSERT_EQ(list.entries().size(), list.pair_count());
+  ASSERT_EQ(list.owners().size(), list.pair_count());
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    const auto row = list.neighbors_of(i);
+    ASSERT_EQ(list.entries().data() + list.row_begin(i), row.data()) << "row " << i;
+    for (std::size_t k = list.row_begin(i); k < list.row_begin(i) + row.size(); ++k) {
+      ASSERT_EQ(list.owners()[k], i) << "entry " << k;
+    }
+  }
+}
+
+TEST(VerletList, FlatViewMatchesRows) {
+  for (const bool sorted : {true, false}) {
+    System s = make_positions("random", 500, 0.45, 2.0, 17);
+    VerletList list(2.0, 0.2, sorted);
+    list.build(s);
+    ASSERT_GT(list.pair_count(), 500U);
+    expect_flat_view_matches_rows(list);
+
+    enskog::CheckpointWriter out;
+    list.save_state(out);
+    enskog::CheckpointReader in(std::string(out.payload()), "test");
+    VerletList restored(2.0, 0.2, sorted);
+    restored.restore_state(in, s.size());
+    ASSERT_EQ(restored.pair_count(), list.pair_count());
+    expect_flat_view_matches_rows(restored);
+  }
+}
+
 TEST(VerletList, RebuildCriterionIsHalfTheSkin) {
   System s = random_gas(200, 0.2, 1);
   VerletList list(2.0, 0.4);

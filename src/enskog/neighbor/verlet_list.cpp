@@ -38,6 +38,7 @@ void VerletList::build(System& system) {
   } else {
     build_rows_from_pairs(system, list_range);
   }
+  fill_owners();
   x0_ = p.x;
   y0_ = p.y;
   z0_ = p.z;
@@ -131,6 +132,13 @@ void VerletList::build_rows_from_pairs(const System& system, double list_range) 
   for (std::size_t i = 0; i < n; ++i) std::sort(entries_.begin() + offsets_[i], entries_.begin() + offsets_[i + 1]);
 }
 
+void VerletList::fill_owners() {
+  owners_.resize(entries_.size());
+  for (std::size_t i = 0; i + 1 < offsets_.size(); ++i) {
+    std::fill(owners_.begin() + offsets_[i], owners_.begin() + offsets_[i + 1], static_cast<std::uint32_t>(i));
+  }
+}
+
 bool VerletList::needs_rebuild(const System& system) const {
   const auto& p = system.particles;
   if (x0_.size() != p.size()) return true;
@@ -169,6 +177,7 @@ void VerletList::restore_state(CheckpointReader& in, std::size_t particles) {
   for (const std::uint32_t e : entries_) {
     if ((e >> shift_bits) >= particles) in.fail("neighbour list entry out of range");
   }
+  fill_owners();
   in.get_sized(x0_, particles, "the neighbour list reference positions");
   in.get_sized(y0_, particles, "the neighbour list reference positions");
   in.get_sized(z0_, particles, "the neighbour list reference positions");

@@ -43,6 +43,11 @@ class VerletList {
   [[nodiscard]] std::span<const std::uint32_t> neighbors_of(std::size_t i) const {
     return {entries_.data() + offsets_[i], entries_.data() + offsets_[i + 1]};
   }
+  // The whole list flat, for loops over pairs rather than rows: entries() in row order,
+  // owners()[k] the row (the i) of entries()[k], and row i's entries from row_begin(i).
+  [[nodiscard]] std::span<const std::uint32_t> entries() const { return entries_; }
+  [[nodiscard]] std::span<const std::uint32_t> owners() const { return owners_; }
+  [[nodiscard]] std::size_t row_begin(std::size_t i) const { return offsets_[i]; }
   [[nodiscard]] std::size_t size() const { return offsets_.empty() ? 0 : offsets_.size() - 1; }
   [[nodiscard]] std::size_t pair_count() const { return entries_.size(); }
   [[nodiscard]] std::size_t builds() const { return builds_; }
@@ -59,6 +64,8 @@ class VerletList {
   void build_rows_from_cells(const System& system, const CellList& cells, double list_range);
   // Rows from any pair search (small boxes, unsorted stores).
   void build_rows_from_pairs(const System& system, double list_range);
+  // owners_ from offsets_ (derived, so checkpoints do not hold it).
+  void fill_owners();
 
   double cutoff_;
   double skin_;
@@ -67,6 +74,7 @@ class VerletList {
   std::size_t builds_ = 0;
   std::vector<std::uint32_t> offsets_;
   std::vector<std::uint32_t> entries_;  // (j << shift_bits) | shift_code
+  std::vector<std::uint32_t> owners_;   // the row of each entry
   std::vector<double> x0_, y0_, z0_;    // positions at the last build
   double offset_at_build_ = 0.0;        // the (folded) shear offset at the last build
 };

@@ -3,7 +3,9 @@
 #include <fmt/format.h>
 
 #include <chrono>
+#include <cstdint>
 #include <ctime>
+#include <string>
 
 #include "enskog/core/error.hpp"
 #include "enskog/core/version.hpp"
@@ -70,16 +72,28 @@ std::string now_text() {
   return buffer;
 }
 
+std::vector<NamedPoint> with_study_seed(std::vector<NamedPoint> points, std::uint64_t seed) {
+  for (auto& point : points) {
+    for (auto& [key, value] : point.values) {
+      if (key == "run.seed") value = std::to_string(std::stoull(value) + seed - 1);
+    }
+  }
+  return points;
+}
+
 ReproduceResult run_study(const ReproduceOptions& options, const StudyPlan& plan) {
   require_gnuplot();
   const auto start = std::chrono::steady_clock::now();
   const std::string started = now_text();
-  const SweepSpec spec = make_sweep(plan.sweep_name, toml::table{}, plan.points, options.parallel);
+  if (options.seed < 1) throw Error("reproduce: seed " + std::to_string(options.seed) + " is out of range (>= 1)");
+  const SweepSpec spec =
+      make_sweep(plan.sweep_name, toml::table{}, with_study_seed(plan.points, options.seed), options.parallel);
   const SweepResult sweep = run_study_sweep(spec, options);
   const detail::Results results(sweep);
 
   if (options.log) fmt::print(stderr, "drawing the figures and writing the report\n");
-  nlohmann::json closure = {{"code_version", git_version}, {"enskog_version", version}, {"mode", plan.mode}};
+  nlohmann::json closure = {
+      {"code_version", git_version}, {"enskog_version", version}, {"mode", plan.mode}, {"seed", options.seed}};
   std::vector<FigureReport> figures = plan.figures(results, closure);
   write_file_atomically(options.out_dir / "closure.json", closure.dump(2) + "\n");
 

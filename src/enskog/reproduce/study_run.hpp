@@ -2,6 +2,7 @@
 // output directory, and the sweep that runs its points (OUT/runs/, resumable).
 #pragma once
 
+#include <cstdint>
 #include <filesystem>
 #include <functional>
 #include <nlohmann/json.hpp>
@@ -23,6 +24,7 @@ struct ReproduceOptions {
   bool log = true;                           // a line per finished point
   bool force = false;                        // write into a non-empty directory that holds no reproduction
   std::vector<double> fit_powers{3.0, 4.0};  // ye2005: the closure y3 = sum C_i phi^i
+  std::uint64_t seed = 1;                    // every point's run.seed moves by seed - 1
   std::string command;                       // as typed, for the report
 };
 
@@ -62,6 +64,10 @@ struct StudyPlan {
   std::function<std::vector<FigureReport>(const detail::Results&, nlohmann::json& closure)> figures;
   std::function<void(ReportHeader&, const SweepResult&)> describe;
 };
+
+// The points with every run.seed moved by seed - 1: seed 1 leaves them as they are, and
+// another seed gives the same study with independent random streams.
+std::vector<NamedPoint> with_study_seed(std::vector<NamedPoint> points, std::uint64_t seed);
 
 // What every study does: the sweep (OUT/runs, resumable), the figures, closure.json (the
 // figures' object with the code version and the mode) and the report.

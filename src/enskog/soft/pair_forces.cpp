@@ -30,10 +30,14 @@ double kicked_speed2_of(const Particles& p, std::size_t i, double kick) {
   return a * a + b * b + c * c;
 }
 
-// Rows [begin, end) of the list. A plain function with its parameters by value: in a
-// closure over references, every force store could alias a captured double and the
-// compiler would reload them all in the inner loop. Stress: also the stress tensors and
-// the dissipated power, which only sampled steps need (they cost 10 % of the loop).
+// Rows [begin, end) of the list, walked as one flat run of pairs: a loop over rows pays
+// for every row's branch, which is most of the time of a dilute gas (under one pair a
+// row). A plain function with its parameters by value: in a closure over references,
+// every force store could alias a captured double and the compiler would reload them all
+// in the inner loop. Stress: also the stress tensors and the dissipated power, which only
+// sampled steps need (they cost 10 % of the loop), and the potential energy, which no step
+// needs (a division and two branches a pair in a cohesive gas). Row i's own force is summed apart and
+// added when its row is done, the order of additions of a loop over rows.
 template <bool Stress>
 PairSums pair_block(Particles& p, const VerletList& list, const NormalContactLaw law, const std::array<Vec3, 27> shifts,
                     const std::array<double, 27> vx_shifts, const double range2, const double kick,
@@ -47,60 +51,72 @@ PairSums pair_block(Particles& p, const VerletList& list, const NormalContactLaw
   const double* __restrict vx = p.vx.data();
   const double* __restrict vy = p.vy.data();
   const double* __restrict vz = p.vz.data();
+  const std::uint32_t* __restrict entries = list.entries().data();
+  const std::uint32_t* __restrict owners = list.owners().data();
   std::fill(fx + begin, fx + end, 0.0);
   std::fill(fy + begin, fy + end, 0.0);
   std::fill(fz + begin, fz + end, 0.0);
   deferred.clear();
+  const std::size_t first = list.row_begin(begin);
+  const std::size_t last = list.row_begin(end);
   PairSums sums;
-  for (std::size_t i = begin; i < end; ++i) {
-    const double xi = x[i];
-    const double yi = y[i];
-    const double zi = z[i];
-    double fxi = 0.0;
-    double fyi = 0.0;
-    double fzi = 0.0;
-    for (const std::uint32_t entry : list.neighbors_of(i)) {
-      const std::uint32_t j = entry >> VerletList::shift_bits;
-      const std::uint32_t code = entry & VerletList::shift_mask;
-      const Vec3& s = shifts[code];
-      const double dx = xi - x[j] + s.x;
-      const double dy = yi - y[j] + s.y;
-      const double dz = zi - z[j] + s.z;
-      const double r2 = dx * dx + dy * dy + dz * dz;
-      if (r2 >= range2) continue;
-      const double r = std::sqrt(r2);
-      const double inv_r = 1.0 / r;
-      const PairForce f = law.evaluate(r, [&] {  // through a sliding boundary the image moves at s_y G L
-        return ((vx[i] - vx[j] + vx_shifts[code]) * dx + (vy[i] - vy[j]) * dy + (vz[i] - vz[j]) * dz) * inv_r;
-      });
-      const double overlap = law.diameter - r;
-      if (overlap > 0.0) {
-        ++sums.contacts;
-        sums.max_overlap = std::max(sums.max_overlap, overlap);
-        if constexpr (Stress) {
-          sums.stress_contact.add_outer(f.contact * inv_r, dx, dy, dz);
-          sums.dissipation += f.dissipation;
-        }
+  std::size_t row = end;  // none yet
+  double fxi = 0.0;
+  double fyi = 0.0;
+  double fzi = 0.0;
+  for (std::size_t k = first; k < last; ++k) {
+    const std::uint32_t i = owners[k];
+    if (i != row) {
+      if (row != end) {
+        fx[row] += fxi;
+        fy[row] += fyi;
+        fz[row] += fzi;
       }
-      sums.virial_contact += f.contact * r;
-      sums.virial_cohesive += f.cohesive * r;
-      if constexpr (Stress) sums.stress_cohesive.add_outer(f.cohesive * inv_r, dx, dy, dz);
-      sums.potential += law.potential(r);
-      const double scale = (f.contact + f.cohesive) * inv_r;
-      fxi += scale * dx;
-      fyi += scale * dy;
-      fzi += scale * dz;
-      if (j < end) {  // j > i always (half list): in this block or a later one
-        fx[j] -= scale * dx;
-        fy[j] -= scale * dy;
-        fz[j] -= scale * dz;
-      } else {
-        deferred.push_back({j, scale * dx, scale * dy, scale * dz});
+      row = i;
+      fxi = fyi = fzi = 0.0;
+    }
+    const std::uint32_t j = entries[k] >> VerletList::shift_bits;
+    const std::uint32_t code = entries[k] & VerletList::shift_mask;
+    const Vec3& s = shifts[code];
+    const double dx = x[i] - x[j] + s.x;
+    const double dy = y[i] - y[j] + s.y;
+    const double dz = z[i] - z[j] + s.z;
+    const double r2 = dx * dx + dy * dy + dz * dz;
+    if (r2 >= range2) continue;
+    const double r = std::sqrt(r2);
+    const double inv_r = 1.0 / r;
+    const PairForce f = law.evaluate(r, [&] {  // through a sliding boundary the image moves at s_y G L
+      return ((vx[i] - vx[j] + vx_shifts[code]) * dx + (vy[i] - vy[j]) * dy + (vz[i] - vz[j]) * dz) * inv_r;
+    });
+    const double overlap = law.diameter - r;
+    if (overlap > 0.0) {
+      ++sums.contacts;
+      sums.max_overlap = std::max(sums.max_overlap, overlap);
+      if constexpr (Stress) {
+        sums.stress_contact.add_outer(f.contact * inv_r, dx, dy, dz);
+        sums.dissipation += f.dissipation;
       }
     }
-    fx[i] += fxi;
-    fy[i] += fyi;
-    fz[i] += fzi;
+    sums.virial_contact += f.contact * r;
+    sums.virial_cohesive += f.cohesive * r;
+    if constexpr (Stress) sums.stress_cohesive.add_outer(f.cohesive * inv_r, dx, dy, dz);
+    if constexpr (Stress) sums.potential += law.potential(r);
+    const double scale = (f.contact + f.cohesive) * inv_r;
+    fxi += scale * dx;
+    fyi += scale * dy;
+    fzi += scale * dz;
+    if (j < end) {  // j > i always (half list): in this block or a later one
+      fx[j] -= scale * dx;
+      fy[j] -= scale * dy;
+      fz[j] -= scale * dz;
+    } else {
+      deferred.push_back({j, scale * dx, scale * dy, scale * dz});
+    }
+  }
+  if (row != end) {
+    fx[row] += fxi;
+    fy[row] += fyi;
+    fz[row] += fzi;
   }
   // |v + kick F|^2 once the block's rows are done (j > i: a row completes its own force),
   // in a loop of its own, apart from the rows' branches; same order of additions.

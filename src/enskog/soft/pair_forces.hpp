@@ -34,7 +34,7 @@ class PairForces {
   // force is final once its own row is done (the half list holds each pair under the
   // lower index), so each thread's block then sums |v + kick F|^2, the kinetic energy the
   // integrator needs after its half kick (kick = dt / 2m), while v and F are in cache.
-  // Without with_stress the stress tensors and the dissipation stay zero.
+  // Without with_stress the stress tensors, the dissipation and the potential stay zero.
   PairSums compute(System& system, const VerletList& list, const NormalContactLaw& law, double kick = 0.0,
                    bool with_stress = true);
   [[nodiscard]] int threads() const { return threads_; }

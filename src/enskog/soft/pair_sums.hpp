@@ -15,7 +15,7 @@ struct PairSums {
   SymmetricTensor stress_contact{};
   SymmetricTensor stress_cohesive{};
   double dissipation = 0.0;  // power the dashpots take from the particles (>= 0)
-  double potential = 0.0;    // spring + vdW potential energy
+  double potential = 0.0;    // spring + vdW potential energy (with the stress only)
   double max_overlap = 0.0;
   std::size_t contacts = 0;
   // Sum over particles of |v + kick F|^2 with the new forces (see compute()).
