@@ -361,7 +361,9 @@ FigureReport transport_closure(const TransportContext& c, nlohmann::json& closur
       {"e", {*std::min_element(es.begin(), es.end()), *std::max_element(es.begin(), es.end())}},
       {"shear_rate", "G = min(0.05, 1 / L) at N = 500, small against the collision frequency from phi = 0.1"},
       {"n_particles", 500},
-      {"model", "soft spheres, K = 7e4, sheared (Lees-Edwards), random acceleration for e < 1"}};
+      {"model",
+       "hard spheres (event-driven), sheared (Lees-Edwards), random acceleration for e < 1 and rescaling for e = 1 "
+       "(each point's config.toml under runs/)"}};
   nlohmann::json data = nlohmann::json::array();
   for (std::size_t i = 0; i < y.size(); ++i) {
     data.push_back({{"phi", phis[i]}, {"e", es[i]}, {"eta_over_eta_GD", y[i]}, {"stderr", sigma[i]}});
