@@ -24,10 +24,36 @@ inline std::string read_text(const std::string& path) {
   return s.str();
 }
 
-// An empty scratch directory, temp/enskog_<name>_<pid> (the pid keeps parallel ctest
-// processes apart).
+// The scratch root of this test process, temp/enskog_tests_<pid> (the pid keeps parallel
+// ctest processes apart): every test's files go under it, and it is removed when the
+// process exits, so a test run leaves nothing behind. A forked child that ends with
+// _exit() leaves it to its parent.
+class ScratchRoot {
+ public:
+  ScratchRoot() : path_(std::filesystem::temp_directory_path() / ("enskog_tests_" + std::to_string(::getpid()))) {}
+  ScratchRoot(const ScratchRoot&) = delete;
+  ScratchRoot& operator=(const ScratchRoot&) = delete;
+  ~ScratchRoot() {
+    std::error_code ec;
+    std::filesystem::remove_all(path_, ec);
+  }
+  [[nodiscard]] const std::filesystem::path& path() const {
+    std::filesystem::create_directories(path_);
+    return path_;
+  }
+
+ private:
+  std::filesystem::path path_;
+};
+
+inline const std::filesystem::path& scratch_root() {
+  static const ScratchRoot root;
+  return root.path();
+}
+
+// An empty scratch directory, enskog_<name> under the scratch root.
 inline std::filesystem::path fresh_test_dir(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() / ("enskog_" + name + "_" + std::to_string(::getpid()));
+  const auto dir = scratch_root() / ("enskog_" + name);
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   return dir;
@@ -44,8 +70,7 @@ inline int run_enskog(const std::string& args, const std::filesystem::path& log,
 }
 // The same with a log in the temporary directory, one per test process.
 inline int run_enskog(const std::string& args, std::string* output = nullptr) {
-  return run_enskog(
-      args, std::filesystem::temp_directory_path() / ("enskog_test_" + std::to_string(::getpid()) + ".log"), output);
+  return run_enskog(args, scratch_root() / "enskog_test.log", output);
 }
 #endif
 

@@ -21,7 +21,7 @@ TEST_P(EquationOfState, ElasticRescaledYOnCarnahanStarling) {
   c.run.seed = 5;
   c.measure.rdf_every = 0;
   RunOptions o;
-  o.out_dir = std::filesystem::temp_directory_path() / ("enskog_eos_" + std::to_string(phi));
+  o.out_dir = enskog::testing::scratch_root() / ("enskog_eos_" + std::to_string(phi));
   o.force = true;
   const auto summary = run_simulation(c, o);
   const double y = summary["y"]["mean"];

@@ -31,7 +31,7 @@ nlohmann::json run_hard(const std::string& name, const std::string& toml_text) {
   const RunConfig config = parse_run_config(toml::parse(toml_text));
   EXPECT_TRUE(config.hard());
   RunOptions options;
-  options.out_dir = std::filesystem::temp_directory_path() / ("enskog_hard_" + name + "_" + std::to_string(::getpid()));
+  options.out_dir = enskog::testing::scratch_root() / ("enskog_hard_" + name + "_" + std::to_string(::getpid()));
   options.force = true;
   nlohmann::json summary = run_simulation(config, options);
   std::filesystem::remove_all(options.out_dir);

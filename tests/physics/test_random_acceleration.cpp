@@ -11,6 +11,7 @@
 
 #include <cmath>
 
+#include "../test_support.hpp"
 #include "enskog/app/run_simulation.hpp"
 #include "enskog/drive/random_acceleration_driver.hpp"
 #include "enskog/init/initial_state.hpp"
@@ -42,7 +43,7 @@ TEST_P(TunedRandomAcceleration, MeanTemperatureOverSeedsOnTheTarget) {
     c.run.seed = seed;
     c.measure.rdf_every = 0;
     RunOptions o;
-    o.out_dir = std::filesystem::temp_directory_path() /
+    o.out_dir = enskog::testing::scratch_root() /
                 ("enskog_random_acceleration_" + std::to_string(phi) + "_" + std::to_string(seed));
     o.force = true;
     const auto summary = run_simulation(c, o);

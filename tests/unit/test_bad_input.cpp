@@ -147,7 +147,7 @@ class BadInputTest : public ::testing::TestWithParam<BadInput> {};
 TEST_P(BadInputTest, ExitsNonZeroNamingTheCauseAndWritesNothing) {
   const BadInput& c = GetParam();
   if (c.unreadable && ::geteuid() == 0) GTEST_SKIP() << "root reads a file of mode 000";
-  const fs::path dir = fs::temp_directory_path() / ("enskog_bad_input_" + std::to_string(::getpid())) / c.name;
+  const fs::path dir = enskog::testing::scratch_root() / ("enskog_bad_input_" + std::to_string(::getpid())) / c.name;
   fs::remove_all(dir);
   fs::create_directories(dir);
   const fs::path input = dir / "input.toml";
@@ -194,7 +194,7 @@ TEST(BadInputMemory, NBeyondThisMachinesMemoryIsRefusedBeforeAllocating) {
   const double memory = static_cast<double>(::sysconf(_SC_PHYS_PAGES)) * static_cast<double>(::sysconf(_SC_PAGE_SIZE));
   const double n = std::ceil(1.01 * memory / 256.0);
   if (!(n < 1.3e8)) GTEST_SKIP() << "this machine has more memory than any allowed N needs";
-  const fs::path dir = fs::temp_directory_path() / "enskog_bad_input_memory";
+  const fs::path dir = enskog::testing::scratch_root() / "enskog_bad_input_memory";
   fs::remove_all(dir);
   fs::create_directories(dir);
   std::ofstream(dir / "input.toml") << "[system]\ninit = \"random\"\nn_particles = " << static_cast<long long>(n)

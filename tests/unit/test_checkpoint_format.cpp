@@ -6,6 +6,7 @@
 #include <fstream>
 #include <vector>
 
+#include "../test_support.hpp"
 #include "enskog/core/error.hpp"
 #include "enskog/core/rng.hpp"
 #include "enskog/serial/checkpoint.hpp"
@@ -32,7 +33,7 @@ std::string error_of(const fs::path& p) {
 }
 
 fs::path sample_file() {
-  const fs::path p = fs::temp_directory_path() / ("enskog_ckpt_format_" + std::to_string(::getpid()) + ".bin");
+  const fs::path p = enskog::testing::scratch_root() / ("enskog_ckpt_format_" + std::to_string(::getpid()) + ".bin");
   CheckpointWriter out;
   out.tag("part");
   out.put(std::uint64_t{42});

@@ -20,7 +20,7 @@ namespace fs = std::filesystem;
 int run(const std::string& args, std::string* output = nullptr) { return enskog::testing::run_enskog(args, output); }
 
 TEST(Cli, ShortRunWritesTheDocumentedOutputs) {
-  const fs::path out = fs::temp_directory_path() / "enskog_cli_run";
+  const fs::path out = enskog::testing::scratch_root() / "enskog_cli_run";
   fs::remove_all(out);
   const std::string config = std::string(ENSKOG_SOURCE_DIR) + "/examples/quick_elastic.toml";
   std::string text;
@@ -54,7 +54,7 @@ TEST(Cli, ShortRunWritesTheDocumentedOutputs) {
 }
 
 TEST(Cli, BadConfigExitsNonZeroNamingTheKeyAndWritesNothing) {
-  const fs::path out = fs::temp_directory_path() / "enskog_cli_bad";
+  const fs::path out = enskog::testing::scratch_root() / "enskog_cli_bad";
   fs::remove_all(out);
   const std::string config = std::string(ENSKOG_SOURCE_DIR) + "/examples/quick_elastic.toml";
   std::string text;
@@ -71,7 +71,7 @@ TEST(Cli, BadConfigExitsNonZeroNamingTheKeyAndWritesNothing) {
 namespace {
 
 TEST(Cli, TheoryTabulatesTheReferenceG0) {
-  const fs::path out = fs::temp_directory_path() / ("enskog_cli_theory_" + std::to_string(::getpid()) + ".csv");
+  const fs::path out = enskog::testing::scratch_root() / ("enskog_cli_theory_" + std::to_string(::getpid()) + ".csv");
   ASSERT_EQ(run("theory g0 --closure carnahan_starling --phi 0.05:0.5:0.05 --out " + out.string()), 0);
   const enskog::testing::ReferenceTable reference("g0_contact.csv");
   std::ifstream in(out);
@@ -108,7 +108,8 @@ std::vector<std::vector<double>> read_theory_csv(const fs::path& file, std::stri
 // The dissipation rate in the units of reference/haff.csv (d = m = T = 1, Hansen-Goos
 // g0): divided by 3 n / 2 it is Haff's initial cooling rate 2 / t0.
 TEST(Cli, TheoryTabulatesTheDissipationRateAsHaffsCooling) {
-  const fs::path out = fs::temp_directory_path() / ("enskog_cli_dissipation_" + std::to_string(::getpid()) + ".csv");
+  const fs::path out =
+      enskog::testing::scratch_root() / ("enskog_cli_dissipation_" + std::to_string(::getpid()) + ".csv");
   const enskog::testing::ReferenceTable haff("haff.csv");
   const double pi = 3.14159265358979323846;
   ASSERT_EQ(run("theory dissipation --closure hansen_goos --phi 0.1:0.4:0.1 --e 0.9 --diameter 1 --mass 1 --out " +
@@ -135,7 +136,8 @@ TEST(Cli, TheoryTabulatesTheDissipationRateAsHaffsCooling) {
 }
 
 TEST(Cli, TheoryTabulatesTheTransportCoefficients) {
-  const fs::path out = fs::temp_directory_path() / ("enskog_cli_transport_" + std::to_string(::getpid()) + ".csv");
+  const fs::path out =
+      enskog::testing::scratch_root() / ("enskog_cli_transport_" + std::to_string(::getpid()) + ".csv");
   const enskog::testing::ReferenceTable reference("enskog_transport.csv");
   const double pi = 3.14159265358979323846;
   // Viscosity in the paper's default units (d = 2, m = 4 pi / 3, T = 1).

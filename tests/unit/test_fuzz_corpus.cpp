@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "../../fuzz/fuzz_entry.hpp"
+#include "../test_support.hpp"
 
 namespace {
 
@@ -63,7 +64,7 @@ TEST(FuzzCorpus, SweepInputsGiveOnlyEnskogErrors) {
 }
 
 TEST(FuzzCorpus, CheckpointInputsGiveOnlyEnskogErrors) {
-  const fs::path dir = fs::temp_directory_path() / ("enskog_fuzz_corpus_" + std::to_string(::getpid()));
+  const fs::path dir = enskog::testing::scratch_root() / ("enskog_fuzz_corpus_" + std::to_string(::getpid()));
   EXPECT_GE(feed("checkpoint", [&](const std::string& d) { enskog::fuzz::checkpoint_entry(d, dir); }), 5U);
   fs::remove_all(dir);
 }

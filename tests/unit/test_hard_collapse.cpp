@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <string>
 
+#include "../test_support.hpp"
 #include "enskog/app/run_simulation.hpp"
 #include "enskog/config/run_config.hpp"
 #include "enskog/core/error.hpp"
@@ -35,7 +36,7 @@ RunConfig collapsing(const std::vector<std::string>& extra) {
 
 RunOptions temporary_output(const std::string& name) {
   RunOptions o;
-  o.out_dir = std::filesystem::temp_directory_path() / ("enskog_collapse_" + name);
+  o.out_dir = enskog::testing::scratch_root() / ("enskog_collapse_" + name);
   o.force = true;
   return o;
 }

@@ -23,7 +23,7 @@ struct Outcome {
 };
 
 Outcome run(const std::string& name, const std::string& config) {
-  const fs::path dir = fs::temp_directory_path() / ("enskog_instability_" + name);
+  const fs::path dir = enskog::testing::scratch_root() / ("enskog_instability_" + name);
   fs::remove_all(dir);
   fs::create_directories(dir);
   std::ofstream(dir / "c.toml") << config;
@@ -58,7 +58,7 @@ sample_every = 100
   EXPECT_TRUE(o.output.find("drive.amplitude too large") != std::string::npos ||
               o.output.find("contact.stiffness too low") != std::string::npos)
       << o.output;
-  const fs::path out = fs::temp_directory_path() / "enskog_instability_explosion" / "out";
+  const fs::path out = enskog::testing::scratch_root() / "enskog_instability_explosion" / "out";
   EXPECT_TRUE(fs::exists(out / "config.toml"));
   EXPECT_GE(rows(out / "timeseries.csv"), 2U);  // header and the samples before the failure
   EXPECT_FALSE(fs::exists(out / "summary.json"));
@@ -79,7 +79,7 @@ sample_every = 100
   EXPECT_EQ(o.status, 2) << o.output;
   EXPECT_NE(o.output.find("exceeds run.max_overlap = 0.05 d"), std::string::npos) << o.output;
   EXPECT_NE(o.output.find("contact.stiffness too low"), std::string::npos) << o.output;
-  EXPECT_GE(rows(fs::temp_directory_path() / "enskog_instability_overlap" / "out" / "timeseries.csv"), 2U);
+  EXPECT_GE(rows(enskog::testing::scratch_root() / "enskog_instability_overlap" / "out" / "timeseries.csv"), 2U);
 }
 
 TEST(Instability, InelasticCollapseOfHardSpheresNamesTheRemedy) {

@@ -32,7 +32,7 @@ using enskog::testing::read_text;
 int run(const std::string& args, std::string* output = nullptr) { return enskog::testing::run_enskog(args, output); }
 
 fs::path fresh_dir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / (name + "_" + std::to_string(::getpid()));
+  const fs::path dir = enskog::testing::scratch_root() / (name + "_" + std::to_string(::getpid()));
   fs::remove_all(dir);
   return dir;
 }

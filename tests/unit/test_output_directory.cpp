@@ -20,7 +20,7 @@ int run(const fs::path& dir, const std::string& out_and_flags, std::string& log)
 }
 
 fs::path fresh(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("enskog_output_dir_" + name);
+  const fs::path dir = enskog::testing::scratch_root() / ("enskog_output_dir_" + name);
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir;

@@ -7,6 +7,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "../test_support.hpp"
 #include "enskog/reproduce/plot.hpp"
 #include "enskog/reproduce/report.hpp"
 
@@ -23,7 +24,7 @@ std::string read(const fs::path& p) {
 }
 
 TEST(ReproduceOutput, LongTableKeepsEachSeriesTogether) {
-  const fs::path file = fs::temp_directory_path() / "enskog_long_table.csv";
+  const fs::path file = enskog::testing::scratch_root() / "enskog_long_table.csv";
   LongTable t({"x", "y"});
   t.add("a", {1.0, 2.0});
   t.add("b", {1.0, 3.0});
@@ -51,7 +52,7 @@ TEST(ReproduceOutput, GnuplotScriptSelectsSeriesAndWritesBothFormats) {
 }
 
 TEST(ReproduceOutput, GnuplotDrawsTheFigure) {
-  const fs::path dir = fs::temp_directory_path() / "enskog_draw_test";
+  const fs::path dir = enskog::testing::scratch_root() / "enskog_draw_test";
   fs::remove_all(dir);
   fs::create_directories(dir / "data");
   LongTable t({"x", "y", "err"});
@@ -69,7 +70,7 @@ TEST(ReproduceOutput, GnuplotDrawsTheFigure) {
 }
 
 TEST(ReproduceOutput, ReportListsEveryFindingWithItsVerdict) {
-  const fs::path dir = fs::temp_directory_path() / "enskog_report_test";
+  const fs::path dir = enskog::testing::scratch_root() / "enskog_report_test";
   fs::remove_all(dir);
   fs::create_directories(dir);
   std::ofstream(dir / "fig03.svg") << "<?xml version=\"1.0\"?>\n<svg id=\"inlined\"></svg>\n";

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "../test_support.hpp"
 #include "enskog/config/run_config.hpp"
 #include "enskog/core/error.hpp"
 
@@ -175,8 +176,8 @@ TEST(RunConfig, HardModelKeepsTimesAndItsOwnDefaults) {
 
 TEST(RunConfig, MissingFileAndDirectoryAreErrors) {
   EXPECT_THROW(load_run_config("/nonexistent/config.toml"), Error);
-  EXPECT_THROW(load_run_config(std::filesystem::temp_directory_path()), Error);
-  const auto bad = std::filesystem::temp_directory_path() / "enskog_bad_syntax.toml";
+  EXPECT_THROW(load_run_config(enskog::testing::scratch_root()), Error);
+  const auto bad = enskog::testing::scratch_root() / "enskog_bad_syntax.toml";
   std::ofstream(bad) << "[system\nphi = 0.3\n";
   try {
     load_run_config(bad);

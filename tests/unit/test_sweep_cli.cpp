@@ -69,7 +69,7 @@ std::size_t count_lines(const std::string& text) {
 }
 
 TEST(SweepCli, RunsEveryPointOnceAndSkipsThemOnARerun) {
-  const fs::path dir = fs::temp_directory_path() / "enskog_sweep_cli";
+  const fs::path dir = enskog::testing::scratch_root() / "enskog_sweep_cli";
   fs::remove_all(dir);
   const fs::path file = write_sweep(dir);
   const fs::path out = dir / "out";
@@ -94,7 +94,7 @@ TEST(SweepCli, RunsEveryPointOnceAndSkipsThemOnARerun) {
 }
 
 TEST(SweepCli, KilledPartWayTheRerunFinishesWithTheSameResults) {
-  const fs::path dir = fs::temp_directory_path() / "enskog_sweep_kill";
+  const fs::path dir = enskog::testing::scratch_root() / "enskog_sweep_kill";
   fs::remove_all(dir);
   const fs::path file = write_sweep(dir, 120000);
   ASSERT_EQ(run("sweep " + file.string() + " --quiet --out " + (dir / "whole").string()), 0);
@@ -135,7 +135,7 @@ TEST(SweepCli, KilledPartWayTheRerunFinishesWithTheSameResults) {
 }
 
 TEST(SweepCli, RefusesAForeignDirectoryAndAChangedConfig) {
-  const fs::path dir = fs::temp_directory_path() / "enskog_sweep_refuse";
+  const fs::path dir = enskog::testing::scratch_root() / "enskog_sweep_refuse";
   fs::remove_all(dir);
   const fs::path file = write_sweep(dir);
   fs::create_directories(dir / "foreign");
@@ -180,7 +180,7 @@ int wait_for(pid_t pid) {
 }
 
 TEST(SweepShards, EachShardRunsItsPointsAndTogetherTheyGiveTheSerialTable) {
-  const fs::path dir = fs::temp_directory_path() / "enskog_sweep_shards";
+  const fs::path dir = enskog::testing::scratch_root() / "enskog_sweep_shards";
   fs::remove_all(dir);
   const fs::path file = write_sweep(dir);
   ASSERT_EQ(run("sweep " + file.string() + " --quiet --out " + (dir / "serial").string()), 0);
@@ -218,7 +218,7 @@ TEST(SweepShards, EachShardRunsItsPointsAndTogetherTheyGiveTheSerialTable) {
 }
 
 TEST(SweepShards, ABadShardIsRefusedNamingTheOption) {
-  const fs::path dir = fs::temp_directory_path() / "enskog_sweep_bad_shard";
+  const fs::path dir = enskog::testing::scratch_root() / "enskog_sweep_bad_shard";
   fs::remove_all(dir);
   const fs::path file = write_sweep(dir);
   for (const char* shard : {"2/2", "-1/2", "1/0", "a/2", "1", "1/2x"}) {
@@ -232,7 +232,7 @@ TEST(SweepShards, ABadShardIsRefusedNamingTheOption) {
 
 #ifdef ENSKOG_MPIEXEC
 TEST(SweepMpi, TwoRanksGiveTheSerialTable) {
-  const fs::path dir = fs::temp_directory_path() / "enskog_sweep_mpi";
+  const fs::path dir = enskog::testing::scratch_root() / "enskog_sweep_mpi";
   fs::remove_all(dir);
   const fs::path file = write_sweep(dir);
   ASSERT_EQ(run("sweep " + file.string() + " --quiet --out " + (dir / "serial").string()), 0);
