@@ -126,17 +126,13 @@ void RdfObserver::count_pairs_by_cells(const System& wrapped) {
         for (std::size_t a = start[home]; a < start[home + 1]; ++a) {
           std::size_t m = start[home + 1] - a - 1;
           offset_distances(xs[a], ys[a], zs[a], &xs[a + 1], &ys[a + 1], &zs[a + 1], m, {}, r2.data());
-          for (const auto& o : CellList::half_stencil) {
-            int sx = 0, sy = 0, sz = 0;
-            const std::size_t other =
-                cells.cell_index(CellList::wrap_cell(cx + o[0], nc, sx), CellList::wrap_cell(cy + o[1], nc, sy),
-                                 CellList::wrap_cell(cz + o[2], nc, sz));
+          cells.for_each_half_stencil_cell(cx, cy, cz, [&](std::size_t other, int sx, int sy, int sz) {
             // r_j's image is r_j - s L.
             const Vec3 offset{-sx * length, -sy * length, -sz * length};
             const std::size_t b0 = start[other], b1 = start[other + 1];
             offset_distances(xs[a], ys[a], zs[a], &xs[b0], &ys[b0], &zs[b0], b1 - b0, offset, r2.data() + m);
             m += b1 - b0;
-          }
+          });
           binner.add(r2.data(), m);
         }
       }

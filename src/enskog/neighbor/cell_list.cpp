@@ -56,14 +56,7 @@ void CellList::for_each_pair(const System& system, double cutoff, const PairVisi
             if (dx * dx + dy * dy + dz * dz < cutoff2) visit(i, j, no_shift);
           }
         }
-        for (const auto& o : half_stencil) {
-          int sx = 0;
-          int sy = 0;
-          int sz = 0;
-          const int nx = wrap_cell(cx + o[0], nc, sx);
-          const int ny = wrap_cell(cy + o[1], nc, sy);
-          const int nz = wrap_cell(cz + o[2], nc, sz);
-          const std::size_t other = index(nx, ny, nz);
+        for_each_half_stencil_cell(cx, cy, cz, [&](std::size_t other, int sx, int sy, int sz) {
           const double ox = -sx * length;  // r_j image = r_j - s L, so r_ij = r_i - r_j + s L
           const double oy = -sy * length;
           const double oz = -sz * length;
@@ -78,7 +71,7 @@ void CellList::for_each_pair(const System& system, double cutoff, const PairVisi
               if (dx * dx + dy * dy + dz * dz < cutoff2) visit(i, j, code);
             }
           }
-        }
+        });
       }
     }
   }

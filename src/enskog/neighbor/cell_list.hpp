@@ -46,6 +46,20 @@ class CellList {
   [[nodiscard]] std::size_t cell_index(int cx, int cy, int cz) const {
     return static_cast<std::size_t>(cx + cells_per_side_ * (cy + cells_per_side_ * cz));
   }
+  // The 13 half-stencil cells around cell (cx, cy, cz): visit(cell, sx, sy, sz) with the
+  // periodic shift s of the wrap (a particle there has its image at r - s L).
+  template <class Visit>
+  void for_each_half_stencil_cell(int cx, int cy, int cz, Visit&& visit) const {
+    for (const auto& o : half_stencil) {
+      int sx = 0;
+      int sy = 0;
+      int sz = 0;
+      const int nx = wrap_cell(cx + o[0], cells_per_side_, sx);
+      const int ny = wrap_cell(cy + o[1], cells_per_side_, sy);
+      const int nz = wrap_cell(cz + o[2], cells_per_side_, sz);
+      visit(cell_index(nx, ny, nz), sx, sy, sz);
+    }
+  }
 
   // Visits each pair closer than cutoff (<= min_cell_size) once.
   void for_each_pair(const System& system, double cutoff, const PairVisitor& visit) const;
