@@ -1,6 +1,6 @@
 // Runs a config text through run_simulation in a scratch directory of its own
-// (enskog_<name> under the test process's scratch root), lets `inspect` look at the files, removes the directory and
-// returns summary.json.
+// (enskog_<name> under the test process's scratch root), lets `inspect` look at the
+// files, removes the directory and returns summary.json.
 #pragma once
 
 #include <unistd.h>

@@ -30,17 +30,16 @@ inline std::string read_text(const std::string& path) {
 // _exit() leaves it to its parent.
 class ScratchRoot {
  public:
-  ScratchRoot() : path_(std::filesystem::temp_directory_path() / ("enskog_tests_" + std::to_string(::getpid()))) {}
+  ScratchRoot() : path_(std::filesystem::temp_directory_path() / ("enskog_tests_" + std::to_string(::getpid()))) {
+    std::filesystem::create_directories(path_);
+  }
   ScratchRoot(const ScratchRoot&) = delete;
   ScratchRoot& operator=(const ScratchRoot&) = delete;
   ~ScratchRoot() {
     std::error_code ec;
     std::filesystem::remove_all(path_, ec);
   }
-  [[nodiscard]] const std::filesystem::path& path() const {
-    std::filesystem::create_directories(path_);
-    return path_;
-  }
+  [[nodiscard]] const std::filesystem::path& path() const { return path_; }
 
  private:
   std::filesystem::path path_;

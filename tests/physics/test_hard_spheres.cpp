@@ -7,7 +7,6 @@
 // The tables use sigma = m = k_B T = 1; ours has d = 2 and m = 4.18879, so one table
 // time unit is d sqrt(m / T) here (as in test_haff_cooling.cpp).
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
@@ -31,7 +30,7 @@ nlohmann::json run_hard(const std::string& name, const std::string& toml_text) {
   const RunConfig config = parse_run_config(toml::parse(toml_text));
   EXPECT_TRUE(config.hard());
   RunOptions options;
-  options.out_dir = enskog::testing::scratch_root() / ("enskog_hard_" + name + "_" + std::to_string(::getpid()));
+  options.out_dir = enskog::testing::scratch_root() / ("enskog_hard_" + name);
   options.force = true;
   nlohmann::json summary = run_simulation(config, options);
   std::filesystem::remove_all(options.out_dir);

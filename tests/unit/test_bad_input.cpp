@@ -147,7 +147,7 @@ class BadInputTest : public ::testing::TestWithParam<BadInput> {};
 TEST_P(BadInputTest, ExitsNonZeroNamingTheCauseAndWritesNothing) {
   const BadInput& c = GetParam();
   if (c.unreadable && ::geteuid() == 0) GTEST_SKIP() << "root reads a file of mode 000";
-  const fs::path dir = enskog::testing::scratch_root() / ("enskog_bad_input_" + std::to_string(::getpid())) / c.name;
+  const fs::path dir = enskog::testing::scratch_root() / "enskog_bad_input" / c.name;
   fs::remove_all(dir);
   fs::create_directories(dir);
   const fs::path input = dir / "input.toml";

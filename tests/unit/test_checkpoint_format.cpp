@@ -33,7 +33,7 @@ std::string error_of(const fs::path& p) {
 }
 
 fs::path sample_file() {
-  const fs::path p = enskog::testing::scratch_root() / ("enskog_ckpt_format_" + std::to_string(::getpid()) + ".bin");
+  const fs::path p = enskog::testing::scratch_root() / "enskog_ckpt_format.bin";
   CheckpointWriter out;
   out.tag("part");
   out.put(std::uint64_t{42});

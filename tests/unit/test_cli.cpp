@@ -1,7 +1,6 @@
 // The enskog executable end to end: a short run writes the documented outputs; a bad
 // config exits non-zero, names the key and writes nothing.
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <cmath>
 #include <cstdlib>
@@ -71,7 +70,7 @@ TEST(Cli, BadConfigExitsNonZeroNamingTheKeyAndWritesNothing) {
 namespace {
 
 TEST(Cli, TheoryTabulatesTheReferenceG0) {
-  const fs::path out = enskog::testing::scratch_root() / ("enskog_cli_theory_" + std::to_string(::getpid()) + ".csv");
+  const fs::path out = enskog::testing::scratch_root() / "enskog_cli_theory.csv";
   ASSERT_EQ(run("theory g0 --closure carnahan_starling --phi 0.05:0.5:0.05 --out " + out.string()), 0);
   const enskog::testing::ReferenceTable reference("g0_contact.csv");
   std::ifstream in(out);
@@ -108,8 +107,7 @@ std::vector<std::vector<double>> read_theory_csv(const fs::path& file, std::stri
 // The dissipation rate in the units of reference/haff.csv (d = m = T = 1, Hansen-Goos
 // g0): divided by 3 n / 2 it is Haff's initial cooling rate 2 / t0.
 TEST(Cli, TheoryTabulatesTheDissipationRateAsHaffsCooling) {
-  const fs::path out =
-      enskog::testing::scratch_root() / ("enskog_cli_dissipation_" + std::to_string(::getpid()) + ".csv");
+  const fs::path out = enskog::testing::scratch_root() / "enskog_cli_dissipation.csv";
   const enskog::testing::ReferenceTable haff("haff.csv");
   const double pi = 3.14159265358979323846;
   ASSERT_EQ(run("theory dissipation --closure hansen_goos --phi 0.1:0.4:0.1 --e 0.9 --diameter 1 --mass 1 --out " +
@@ -136,8 +134,7 @@ TEST(Cli, TheoryTabulatesTheDissipationRateAsHaffsCooling) {
 }
 
 TEST(Cli, TheoryTabulatesTheTransportCoefficients) {
-  const fs::path out =
-      enskog::testing::scratch_root() / ("enskog_cli_transport_" + std::to_string(::getpid()) + ".csv");
+  const fs::path out = enskog::testing::scratch_root() / "enskog_cli_transport.csv";
   const enskog::testing::ReferenceTable reference("enskog_transport.csv");
   const double pi = 3.14159265358979323846;
   // Viscosity in the paper's default units (d = 2, m = 4 pi / 3, T = 1).

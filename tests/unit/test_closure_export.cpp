@@ -76,7 +76,7 @@ std::filesystem::path write_code(const std::string& format) {
 }
 
 std::string run_shell(const std::string& command) {
-  const std::string log = (enskog::testing::scratch_root() / ("closure_export_" + std::to_string(::getpid()))).string();
+  const std::string log = (enskog::testing::scratch_root() / "closure_export.log").string();
   const int status = std::system((command + " > '" + log + "' 2>&1").c_str());
   const std::string text = testing::read_text(log);
   EXPECT_EQ(status, 0) << command << "\n" << text;

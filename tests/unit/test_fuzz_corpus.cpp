@@ -3,7 +3,6 @@
 // enskog::Error / toml::parse_error, never in another exception (and, under the asan and
 // ubsan presets, never in a sanitizer report).
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <filesystem>
@@ -64,7 +63,7 @@ TEST(FuzzCorpus, SweepInputsGiveOnlyEnskogErrors) {
 }
 
 TEST(FuzzCorpus, CheckpointInputsGiveOnlyEnskogErrors) {
-  const fs::path dir = enskog::testing::scratch_root() / ("enskog_fuzz_corpus_" + std::to_string(::getpid()));
+  const fs::path dir = enskog::testing::scratch_root() / "enskog_fuzz_corpus";
   EXPECT_GE(feed("checkpoint", [&](const std::string& d) { enskog::fuzz::checkpoint_entry(d, dir); }), 5U);
   fs::remove_all(dir);
 }

@@ -3,7 +3,6 @@
 // against the first snapshot of `enskog run`, and the refusal of what has no LAMMPS
 // equivalent. The runs against LAMMPS itself are in tests/validation/lammps/.
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
@@ -32,7 +31,7 @@ using enskog::testing::read_text;
 int run(const std::string& args, std::string* output = nullptr) { return enskog::testing::run_enskog(args, output); }
 
 fs::path fresh_dir(const std::string& name) {
-  const fs::path dir = enskog::testing::scratch_root() / (name + "_" + std::to_string(::getpid()));
+  const fs::path dir = enskog::testing::scratch_root() / name;
   fs::remove_all(dir);
   return dir;
 }

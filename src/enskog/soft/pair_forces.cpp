@@ -34,10 +34,10 @@ double kicked_speed2_of(const Particles& p, std::size_t i, double kick) {
 // for every row's branch, which is most of the time of a dilute gas (under one pair a
 // row). A plain function with its parameters by value: in a closure over references,
 // every force store could alias a captured double and the compiler would reload them all
-// in the inner loop. Stress: also the stress tensors and the dissipated power, which only
-// sampled steps need (they cost 10 % of the loop), and the potential energy, which no step
-// needs (a division and two branches a pair in a cohesive gas). Row i's own force is summed apart and
-// added when its row is done, the order of additions of a loop over rows.
+// in the inner loop. Stress: also the stress tensors, the dissipated power and the
+// potential energy, which only sampled steps need (the stress costs 10 % of the loop, the
+// potential a division and two branches a pair in a cohesive gas). Row i's own force is
+// summed apart and added when its row is done, the order of additions of a loop over rows.
 template <bool Stress>
 PairSums pair_block(Particles& p, const VerletList& list, const NormalContactLaw law, const std::array<Vec3, 27> shifts,
                     const std::array<double, 27> vx_shifts, const double range2, const double kick,
