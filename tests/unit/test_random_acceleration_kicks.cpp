@@ -56,15 +56,18 @@ TEST(RandomAccelerationKicks, RandomBitsAreSixteenXoshiroLanes) {
   EXPECT_THROW(fill_random_bits(copy, a.data(), 8), Error);
 }
 
-// The azimuth's sine and cosine, from a polynomial, against libm's over the quarter turn.
+// The azimuth's sine and cosine, from a single-precision polynomial, against libm's in
+// double over the quarter turn: within three roundings of a float (6e-8 each).
 TEST(RandomAccelerationKicks, QuarterTurnSinCosMatchesLibm) {
   double worst = 0.0;
   for (int k = -100000; k <= 100000; ++k) {
-    const double t = k * (std::numbers::pi / 4.0) / 100000.0;
-    const SinCos sc = quarter_sincos(t);
-    worst = std::max({worst, std::abs(sc.sin - std::sin(t)), std::abs(sc.cos - std::cos(t))});
+    const float t = static_cast<float>(k) * (std::numbers::pi_v<float> / 4.0F) / 100000.0F;
+    const SinCosF sc = quarter_sincos(t);
+    const double exact = static_cast<double>(t);
+    worst = std::max({worst, std::abs(sc.sin - std::sin(exact)), std::abs(sc.cos - std::cos(exact))});
   }
-  EXPECT_LT(worst, 4e-16);
+  EXPECT_LT(worst, 1.8e-7);
+  EXPECT_GT(worst, 0.0);  // a float result: not libm's double
 }
 
 TEST(RandomAccelerationKicks, MomentsOfUniformRAndUniformDirection) {
@@ -82,10 +85,11 @@ TEST(RandomAccelerationKicks, MomentsOfUniformRAndUniformDirection) {
   for (int step = 0; step < 250; ++step) {
     const VelocityKicks* kicks = driver.velocity_kicks(s, 1.0, 1.0);
     ASSERT_NE(kicks, nullptr);
-    double sum_x = 0, sum_y = 0, sum_z = 0;
+    long double sum_x = 0, sum_y = 0, sum_z = 0;  // long: a double sum of 4000 kicks rounds by 1e-12
     for (std::size_t i = 0; i < s.size(); ++i) {
-      const double x = kicks->dvx[i] - kicks->mean_x, y = kicks->dvy[i] - kicks->mean_y;
-      const double z = kicks->dvz[i] - kicks->mean_z;
+      const double x = kicks->scale * kicks->dvx[i] - kicks->mean_x;
+      const double y = kicks->scale * kicks->dvy[i] - kicks->mean_y;
+      const double z = kicks->scale * kicks->dvz[i] - kicks->mean_z;
       sum_x += x;
       sum_y += y;
       sum_z += z;
@@ -105,7 +109,7 @@ TEST(RandomAccelerationKicks, MomentsOfUniformRAndUniformDirection) {
       z3 += z * z * z;
       samples += 1;
     }
-    EXPECT_LT(std::abs(sum_x) + std::abs(sum_y) + std::abs(sum_z), 1e-12);  // no momentum added
+    EXPECT_LT(static_cast<double>(std::abs(sum_x) + std::abs(sum_y) + std::abs(sum_z)), 1e-12);  // no momentum added
   }
   // 1e6 samples: the standard error of each moment is 1.2e-4 to 3e-4; every bound is at
   // least 6 of them wide. The momentum removal lowers second moments by 1/N.

@@ -1,6 +1,7 @@
-// sin t and cos t for |t| <= pi/4 by their Taylor series to t^15 and t^16 (the next
-// terms are below 5e-17), with no branch and no call, so that a loop over many angles
-// vectorises; libm's sin and cos would not unless built with -ffast-math.
+// sin t and cos t in single precision for |t| <= pi/4 by their Taylor series to t^9 and
+// t^10 (the next terms are below 2e-9, under a float's rounding), with no branch and no
+// call, so that a loop over many angles vectorises eight at a time; libm's sinf and cosf
+// would not unless built with -ffast-math.
 #pragma once
 
 #include <array>
@@ -8,30 +9,27 @@
 
 namespace enskog {
 
-struct SinCos {
-  double sin, cos;
+struct SinCosF {
+  float sin, cos;
 };
 
 namespace detail {
 // c[0] x^(N-1) + ... + c[N-1], by Horner's rule.
 template <std::size_t N>
-constexpr double horner(double x, const std::array<double, N>& c) {
-  double p = c[0];
+constexpr float horner(float x, const std::array<float, N>& c) {
+  float p = c[0];
   for (std::size_t k = 1; k < N; ++k) p = p * x + c[k];
   return p;
 }
-// sin t = t - t^3 S(t^2), cos t = 1 + t^2 C(t^2).
-inline constexpr std::array<double, 7> sin_series = {
-    1.0 / 1307674368000.0, -1.0 / 6227020800.0, 1.0 / 39916800.0, -1.0 / 362880.0,
-    1.0 / 5040.0,          -1.0 / 120.0,        1.0 / 6.0};
-inline constexpr std::array<double, 8> cos_series = {
-    1.0 / 20922789888000.0, -1.0 / 87178291200.0, 1.0 / 479001600.0, -1.0 / 3628800.0,
-    1.0 / 40320.0,          -1.0 / 720.0,         1.0 / 24.0,        -0.5};
+// sin t = t + t^3 S(t^2), cos t = 1 - t^2 C(t^2).
+inline constexpr std::array<float, 4> sin_series = {1.0F / 362880.0F, -1.0F / 5040.0F, 1.0F / 120.0F, -1.0F / 6.0F};
+inline constexpr std::array<float, 5> cos_series = {1.0F / 3628800.0F, -1.0F / 40320.0F, 1.0F / 720.0F, -1.0F / 24.0F,
+                                                    0.5F};
 }  // namespace detail
 
-inline SinCos quarter_sincos(double t) {
-  const double t2 = t * t;
-  return {t - detail::horner(t2, detail::sin_series) * t2 * t, 1.0 + detail::horner(t2, detail::cos_series) * t2};
+inline SinCosF quarter_sincos(float t) {
+  const float t2 = t * t;
+  return {t + detail::horner(t2, detail::sin_series) * t2 * t, 1.0F - detail::horner(t2, detail::cos_series) * t2};
 }
 
 }  // namespace enskog

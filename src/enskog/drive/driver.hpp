@@ -15,10 +15,12 @@
 
 namespace enskog {
 
-// One velocity change per particle, dv_i - mean: three arrays of the system's size and
-// their mean, which whoever adds the kicks subtracts (a pass of its own less).
+// One velocity change per particle, scale dv_i - mean: three arrays of the system's size
+// in units of scale, and their mean, which whoever adds the kicks subtracts (a pass of its
+// own less). Single precision halves what the pass reads; the kicks are random anyway.
 struct VelocityKicks {
-  std::vector<double> dvx, dvy, dvz;
+  std::vector<float> dvx, dvy, dvz;
+  double scale = 1.0;
   double mean_x = 0.0, mean_y = 0.0, mean_z = 0.0;
 };
 

@@ -17,45 +17,51 @@ RandomAccelerationDriver::RandomAccelerationDriver(const RandomAccelerationSetti
 
 namespace {
 
-// A number uniform in [-1, 1) from 32 random bits, plenty for a kick.
-inline double symmetric(std::uint32_t bits) { return static_cast<double>(static_cast<std::int32_t>(bits)) * 0x1.0p-31; }
+// A number uniform in [-1, 1) from the top 24 bits of a word: exact in a float.
+inline float symmetric24(std::uint32_t bits) {
+  return static_cast<float>(static_cast<std::int32_t>(bits) >> 8) * 0x1.0p-23F;
+}
 
 struct KickSums {
   Vec3 sum;       // of the kicks
   double square;  // of their squares
 };
 
-// dv = kick R u from three words per particle, and returns their sums: R from
-// r_bits; u by Archimedes' theorem, its z uniform in [-1, 1) (z_bits) and its azimuth
-// uniform (phi_bits: the top two bits a quarter turn, the other thirty an angle t in
-// [-pi/4, pi/4), whose sine and cosine a polynomial gives). No draw is rejected, so the
-// loop has no branch and vectorises (omp simd: the sums may be taken in vector lanes).
-[[gnu::noinline]] KickSums kicks_from_bits(std::size_t n, double kick, const std::uint32_t* __restrict r_bits,
+// dv = R u, in units of the kick a dt, from three words per particle, and their sums:
+// R from r_bits; u by Archimedes' theorem, its z uniform in [-1, 1) (z_bits) and its
+// azimuth uniform (phi_bits: the top two bits a quarter turn, the next 22 an angle t in
+// [-pi/4, pi/4), whose sine and cosine a polynomial gives). Single precision (24 bits of
+// each draw) does the work of eight particles per AVX2 instruction; a step's kicks are
+// random numbers, and 24 bits resolve their law as finely as any run samples it. No
+// draw is rejected, so the loop has no branch and vectorises (omp simd: the sums may be
+// taken in vector lanes).
+[[gnu::noinline]] KickSums kicks_from_bits(std::size_t n, const std::uint32_t* __restrict r_bits,
                                            const std::uint32_t* __restrict z_bits,
-                                           const std::uint32_t* __restrict phi_bits, double* __restrict dvx,
-                                           double* __restrict dvy, double* __restrict dvz) {
-  constexpr double angle_unit = 0x1.0p-31 * std::numbers::pi / 4.0;
+                                           const std::uint32_t* __restrict phi_bits, float* __restrict dvx,
+                                           float* __restrict dvy, float* __restrict dvz) {
+  constexpr float angle_unit = 0x1.0p-23F * std::numbers::pi_v<float> / 4.0F;
   double sx = 0.0, sy = 0.0, sz = 0.0, sq = 0.0;
 #pragma omp simd reduction(+ : sx, sy, sz, sq)
   for (std::size_t i = 0; i < n; ++i) {
-    const double r = symmetric(r_bits[i]) * kick;
-    const double uz = symmetric(z_bits[i]);
+    const float r = symmetric24(r_bits[i]);
+    const float uz = symmetric24(z_bits[i]);
     const std::uint32_t w = phi_bits[i];
-    const SinCos t = quarter_sincos(static_cast<double>(static_cast<std::int32_t>(w << 2U)) * angle_unit);
+    const SinCosF t = quarter_sincos(static_cast<float>(static_cast<std::int32_t>(w << 2U) >> 8) * angle_unit);
     // Turned by q = w >> 30 quarter turns: (c, s), (-s, c), (-c, -s), (s, -c).
     const bool odd = (w & 0x40000000U) != 0;
-    const double flip = (w & 0x80000000U) != 0 ? -1.0 : 1.0;
-    const double ux = odd ? -t.sin : t.cos;
-    const double uy = odd ? t.cos : t.sin;
-    const double rho = std::sqrt(1.0 - uz * uz) * r * flip;
-    const double x = rho * ux, y = rho * uy, z = uz * r;
+    const float flip = (w & 0x80000000U) != 0 ? -1.0F : 1.0F;
+    const float ux = odd ? -t.sin : t.cos;
+    const float uy = odd ? t.cos : t.sin;
+    const float rho = std::sqrt(1.0F - uz * uz) * r * flip;
+    const float x = rho * ux, y = rho * uy, z = uz * r;
     dvx[i] = x;
     dvy[i] = y;
     dvz[i] = z;
-    sx += x;
-    sy += y;
-    sz += z;
-    sq += r * r;  // |u| = 1
+    // The momentum sums are exact enough only in double: their mean is removed.
+    sx += static_cast<double>(x);
+    sy += static_cast<double>(y);
+    sz += static_cast<double>(z);
+    sq += static_cast<double>(r * r);  // |u| = 1
   }
   return {{sx, sy, sz}, sq};
 }
@@ -75,17 +81,18 @@ void RandomAccelerationDriver::draw_kicks(const System& system, double dt, doubl
   }
   fill_random_bits(rng_, bits_.data(), bits_.size());
   const std::uint32_t* bits = bits_.data();
-  double* dvx = kicks_.dvx.data();
-  double* dvy = kicks_.dvy.data();
-  double* dvz = kicks_.dvz.data();
-  const KickSums sums = kicks_from_bits(n, amplitude_ * dt, bits, bits + stride, bits + 2 * stride, dvx, dvy, dvz);
+  const KickSums sums = kicks_from_bits(n, bits, bits + stride, bits + 2 * stride, kicks_.dvx.data(), kicks_.dvy.data(),
+                                        kicks_.dvz.data());
+  const double kick = amplitude_ * dt;
+  kicks_.scale = kick;
   // The kicks add no momentum: whoever adds them subtracts their mean.
-  const Vec3 mean = sums.sum * (1.0 / static_cast<double>(n));
+  const Vec3 mean = sums.sum * (kick / static_cast<double>(n));
   kicks_.mean_x = mean.x;
   kicks_.mean_y = mean.y;
   kicks_.mean_z = mean.z;
   // sum |dv - mean|^2 = sum |dv|^2 - n |mean|^2
-  if (tuning_) window_input_ += 0.5 * system.mass * (sums.square - static_cast<double>(n) * dot(mean, mean));
+  if (tuning_)
+    window_input_ += 0.5 * system.mass * (kick * kick * sums.square - static_cast<double>(n) * dot(mean, mean));
 }
 
 const VelocityKicks* RandomAccelerationDriver::velocity_kicks(const System& system, double dt, double kinetic_energy) {
@@ -102,9 +109,9 @@ void RandomAccelerationDriver::apply(System& system, double dt, double kinetic_e
   auto& p = system.particles;
   double work = 0.0;
   for (std::size_t i = 0; i < system.size(); ++i) {
-    const double kx = kicks_.dvx[i] - kicks_.mean_x;
-    const double ky = kicks_.dvy[i] - kicks_.mean_y;
-    const double kz = kicks_.dvz[i] - kicks_.mean_z;
+    const double kx = kicks_.scale * kicks_.dvx[i] - kicks_.mean_x;
+    const double ky = kicks_.scale * kicks_.dvy[i] - kicks_.mean_y;
+    const double kz = kicks_.scale * kicks_.dvz[i] - kicks_.mean_z;
     work += p.vx[i] * kx + p.vy[i] * ky + p.vz[i] * kz;
     p.vx[i] += kx;
     p.vy[i] += ky;

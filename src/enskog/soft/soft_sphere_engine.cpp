@@ -23,19 +23,19 @@ struct ForceArrays {
   const double* __restrict fz;
 };
 
-// A driver's kicks dv - mean (VelocityKicks).
+// A driver's kicks scale dv - mean (VelocityKicks).
 struct KickArrays {
-  const double* __restrict dvx;
-  const double* __restrict dvy;
-  const double* __restrict dvz;
-  double mean_x, mean_y, mean_z;
+  const float* __restrict dvx;
+  const float* __restrict dvy;
+  const float* __restrict dvz;
+  double scale, mean_x, mean_y, mean_z;
 };
 
 KickArrays kick_arrays(const VelocityKicks& k) {
-  return {k.dvx.data(), k.dvy.data(), k.dvz.data(), k.mean_x, k.mean_y, k.mean_z};
+  return {k.dvx.data(), k.dvy.data(), k.dvz.data(), k.scale, k.mean_x, k.mean_y, k.mean_z};
 }
 
-// v = s (v + hp F) + dv - mean + h F;  x += dt v (a driver's kicks, only where Kicked).
+// v = s (v + hp F) + scale dv - mean + h F;  x += dt v (a driver's kicks, only where Kicked).
 // Returns 1 if a particle is now farther than sqrt(limit2) from its position at the last
 // list build.
 // Where Kicked, *work gets the sum of v . (dv - mean) with v before the kicks (for the
@@ -51,9 +51,9 @@ template <bool Kicked>
   const double* __restrict fx = f.fx;
   const double* __restrict fy = f.fy;
   const double* __restrict fz = f.fz;
-  const double* __restrict dvx = kick.dvx;
-  const double* __restrict dvy = kick.dvy;
-  const double* __restrict dvz = kick.dvz;
+  const float* __restrict dvx = kick.dvx;
+  const float* __restrict dvy = kick.dvy;
+  const float* __restrict dvz = kick.dvz;
   std::int64_t flag = 0;  // as wide as a double, so the vectoriser can pair them
   double dot = 0.0;
 #pragma omp simd reduction(| : flag) reduction(+ : dot)
@@ -62,9 +62,9 @@ template <bool Kicked>
     double vyi = (vy[i] + hp * fy[i]) * scale;
     double vzi = (vz[i] + hp * fz[i]) * scale;
     if constexpr (Kicked) {
-      const double kx = dvx[i] - kick.mean_x;
-      const double ky = dvy[i] - kick.mean_y;
-      const double kz = dvz[i] - kick.mean_z;
+      const double kx = kick.scale * dvx[i] - kick.mean_x;
+      const double ky = kick.scale * dvy[i] - kick.mean_y;
+      const double kz = kick.scale * dvz[i] - kick.mean_z;
       dot += vxi * kx + vyi * ky + vzi * kz;
       vxi += kx;
       vyi += ky;
@@ -91,7 +91,7 @@ template <bool Kicked>
   return flag != 0 ? 1 : 0;
 }
 
-// v = s (v + h F) + dv - mean; returns the sum of v . (dv - mean) with v before the kicks.
+// v = s (v + h F) + scale dv - mean; returns the sum of v . (dv - mean) with v before the kicks.
 [[gnu::noinline]] double kick_scale_kick(std::size_t begin, std::size_t end, VelocityArrays v, ForceArrays f,
                                          KickArrays kick, double h, double scale) {
   double dot = 0.0;
@@ -100,9 +100,9 @@ template <bool Kicked>
     const double vxi = (v.vx[i] + h * f.fx[i]) * scale;
     const double vyi = (v.vy[i] + h * f.fy[i]) * scale;
     const double vzi = (v.vz[i] + h * f.fz[i]) * scale;
-    const double kx = kick.dvx[i] - kick.mean_x;
-    const double ky = kick.dvy[i] - kick.mean_y;
-    const double kz = kick.dvz[i] - kick.mean_z;
+    const double kx = kick.scale * kick.dvx[i] - kick.mean_x;
+    const double ky = kick.scale * kick.dvy[i] - kick.mean_y;
+    const double kz = kick.scale * kick.dvz[i] - kick.mean_z;
     dot += vxi * kx + vyi * ky + vzi * kz;
     v.vx[i] = vxi + kx;
     v.vy[i] = vyi + ky;
