@@ -2,13 +2,16 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <set>
 #include <tuple>
+#include <vector>
 
 #include "enskog/core/rng.hpp"
 #include "enskog/init/initial_state.hpp"
 #include "enskog/neighbor/cell_list.hpp"
 #include "enskog/neighbor/naive_search.hpp"
+#include "enskog/neighbor/periodic_shift.hpp"
 #include "enskog/neighbor/verlet_list.hpp"
 
 namespace enskog {
@@ -96,35 +99,67 @@ TEST(VerletList, ThreadedBuildEqualsSerialBuild) {
   }
 }
 
-// The flat view (entries, owners, row_begin) names the same pairs as the rows, for a
-// cell-sorted build, a build from the pair search, and a list restored from a checkpoint.
-void expect_flat_view_matches_rows(const VerletList& list) {
-  ASSERT_EQ(list.entries().size(), list.pair_count());
-  ASSERT_EQ(list.owners().size(), list.pair_count());
-  for (std::size_t i = 0; i < list.size(); ++i) {
-    const auto row = list.neighbors_of(i);
-    ASSERT_EQ(list.entries().data() + list.row_begin(i), row.data()) << "row " << i;
-    for (std::size_t k = list.row_begin(i); k < list.row_begin(i) + row.size(); ++k) {
-      ASSERT_EQ(list.owners()[k], i) << "entry " << k;
+// The band view names the same pairs as the rows, row by row in their order; each band's
+// rows ascend; and each pair sits in the band of its distance at the build: band b's
+// pairs were at least cutoff + b w apart, w = skin / bands, and closer than
+// cutoff + (b + 1) w unless in the last band. Checked for a cell-sorted build, a build
+// from the pair search, and a list restored from a checkpoint.
+void expect_band_view_matches_rows(const VerletList& list, const System& s) {
+  const std::size_t n = list.size();
+  ASSERT_EQ(list.band_entries().size(), list.pair_count());
+  ASSERT_EQ(list.band_owners().size(), list.pair_count());
+  ASSERT_EQ(list.band_begin(0, 0), 0U);
+  ASSERT_EQ(list.band_begin(VerletList::bands - 1, n), list.pair_count());
+  const double w = list.skin() / static_cast<double>(VerletList::bands);
+  const auto shifts = shift_table(s.box);
+  std::vector<std::vector<std::uint32_t>> rows(n);
+  std::vector<std::size_t> per_band(VerletList::bands, 0);
+  for (std::size_t b = 0; b < VerletList::bands; ++b) {
+    if (b > 0) ASSERT_EQ(list.band_begin(b, 0), list.band_begin(b - 1, n));
+    for (std::size_t i = 0; i < n; ++i) {
+      ASSERT_LE(list.band_begin(b, i), list.band_begin(b, i + 1));
+      for (std::size_t k = list.band_begin(b, i); k < list.band_begin(b, i + 1); ++k) {
+        ASSERT_EQ(list.band_owners()[k], i) << "entry " << k;
+        const std::uint32_t e = list.band_entries()[k];
+        const std::uint32_t j = e >> VerletList::shift_bits;
+        const Vec3& sh = shifts[e & VerletList::shift_mask];
+        const auto& x0 = list.reference_x();
+        const auto& y0 = list.reference_y();
+        const auto& z0 = list.reference_z();
+        const double r = std::sqrt(std::pow(x0[i] - x0[j] + sh.x, 2) + std::pow(y0[i] - y0[j] + sh.y, 2) +
+                                   std::pow(z0[i] - z0[j] + sh.z, 2));
+        if (b > 0) EXPECT_GE(r - list.cutoff(), static_cast<double>(b) * w - 1e-12) << "entry " << k;
+        if (b + 1 < VerletList::bands) EXPECT_LT(r - list.cutoff(), static_cast<double>(b + 1) * w + 1e-12);
+        rows[i].push_back(e);
+        ++per_band[b];
+      }
     }
   }
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto row = list.neighbors_of(i);
+    std::vector<std::uint32_t> sorted_row(row.begin(), row.end());
+    std::sort(sorted_row.begin(), sorted_row.end());
+    std::sort(rows[i].begin(), rows[i].end());
+    ASSERT_EQ(rows[i], sorted_row) << "row " << i;
+  }
+  for (std::size_t b = 0; b < VerletList::bands; ++b) EXPECT_GT(per_band[b], 0U) << "band " << b;
 }
 
-TEST(VerletList, FlatViewMatchesRows) {
+TEST(VerletList, BandViewMatchesRows) {
   for (const bool sorted : {true, false}) {
     System s = make_positions("random", 500, 0.45, 2.0, 17);
     VerletList list(2.0, 0.2, sorted);
     list.build(s);
     ASSERT_GT(list.pair_count(), 500U);
-    expect_flat_view_matches_rows(list);
+    expect_band_view_matches_rows(list, s);
 
     enskog::CheckpointWriter out;
     list.save_state(out);
     enskog::CheckpointReader in(std::string(out.payload()), "test");
     VerletList restored(2.0, 0.2, sorted);
-    restored.restore_state(in, s.size());
+    restored.restore_state(in, s.size(), s.box);
     ASSERT_EQ(restored.pair_count(), list.pair_count());
-    expect_flat_view_matches_rows(restored);
+    expect_band_view_matches_rows(restored, s);
   }
 }
 

@@ -8,6 +8,7 @@
 #include <numbers>
 
 #include "../head_on_pair.hpp"
+#include "../paper_contact_law.hpp"
 #include "../test_support.hpp"
 #include "enskog/app/run_simulation.hpp"
 #include "enskog/drive/no_driver.hpp"
@@ -22,9 +23,7 @@ namespace {
 // Two spheres overlapping by 0.01 along (1, 1, 0) / sqrt 2 and, far from them, two that
 // attract across a gap of 0.05 along (0, 1, 1) / sqrt 2, all at rest.
 TEST(PressureTensorSums, PairsGiveTheOuterProductOfTheirSeparationAndForce) {
-  NormalContactLaw law;
-  law.spring = SpringDashpot::from_restitution(7e4, 0.9, units::mass / 2);
-  law.cohesion = HamakerCohesion{3e-10, 2.0, 8e-6, 0.2};
+  const NormalContactLaw law = testing::paper_contact_law(3e-10);
   System s;
   s.particles.resize(4);
   s.box = Box(20.0);

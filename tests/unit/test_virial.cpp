@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "../paper_contact_law.hpp"
 #include "enskog/contact/normal_contact_law.hpp"
 #include "enskog/measure/thermo_observer.hpp"
 #include "enskog/neighbor/verlet_list.hpp"
@@ -12,12 +13,7 @@
 namespace enskog {
 namespace {
 
-NormalContactLaw paper_law(double hamaker) {
-  NormalContactLaw law;
-  law.spring = SpringDashpot::from_restitution(7e4, 0.9, units::mass / 2);
-  law.cohesion = HamakerCohesion{hamaker, 2.0, 8e-6, 0.2};
-  return law;
-}
+using testing::paper_contact_law;
 
 // Three spheres on a line across the periodic boundary, at rest: 0-1 overlap by 0.01,
 // 1-2 have a gap of 0.05; and a fourth, far away.
@@ -34,7 +30,7 @@ System line_of_three(double length) {
 
 TEST(Virial, StaticLineMatchesAnalyticSum) {
   for (const double a : {0.0, 3e-10}) {
-    const NormalContactLaw law = paper_law(a);
+    const NormalContactLaw law = paper_contact_law(a);
     System s = line_of_three(16.0);
     VerletList list(law.range(), 0.2);
     list.build(s);
@@ -61,7 +57,7 @@ TEST(Virial, StaticLineMatchesAnalyticSum) {
 }
 
 TEST(Virial, DashpotEntersTheVirialOfApproachingPairs) {
-  const NormalContactLaw law = paper_law(0.0);
+  const NormalContactLaw law = paper_contact_law(0.0);
   System s = line_of_three(16.0);
   // Particle 0 moves towards 1 (through the boundary, +x) at 0.5.
   s.particles.vx[0] = 0.5;
@@ -91,7 +87,7 @@ TEST(Virial, ThreadedPairLoopAgreesWithSerial) {
   for (auto* v : {&s.particles.vx, &s.particles.vy, &s.particles.vz, &s.particles.fx, &s.particles.fy, &s.particles.fz})
     v->assign(n, 0.0);
   s.particles.id.resize(n);
-  const NormalContactLaw law = paper_law(3e-12);
+  const NormalContactLaw law = paper_contact_law(3e-12);
   VerletList list(law.range(), 0.2);
   list.build(s);
   System t = s;

@@ -1,6 +1,7 @@
 #include "enskog/neighbor/verlet_list.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 #include "enskog/core/error.hpp"
 #include "enskog/core/parallel.hpp"
@@ -38,10 +39,10 @@ void VerletList::build(System& system) {
   } else {
     build_rows_from_pairs(system, list_range);
   }
-  fill_owners();
   x0_ = p.x;
   y0_ = p.y;
   z0_ = p.z;
+  fill_bands(system.box.length());
   ++builds_;
 }
 
@@ -132,11 +133,60 @@ void VerletList::build_rows_from_pairs(const System& system, double list_range) 
   for (std::size_t i = 0; i < n; ++i) std::sort(entries_.begin() + offsets_[i], entries_.begin() + offsets_[i + 1]);
 }
 
-void VerletList::fill_owners() {
-  owners_.resize(entries_.size());
-  for (std::size_t i = 0; i + 1 < offsets_.size(); ++i) {
-    std::fill(owners_.begin() + offsets_[i], owners_.begin() + offsets_[i + 1], static_cast<std::uint32_t>(i));
+void VerletList::fill_bands(double box_length) {
+  const std::size_t n = size();
+  const std::size_t stride = n + 1;
+  // The pairs' distances at the build, from the positions and offset of the build.
+  Box at_build(box_length);
+  at_build.set_shear_offset(offset_at_build_);
+  const auto shifts = shift_table(at_build);
+  const double width = band_width();
+  std::vector<std::uint8_t> band(entries_.size(), 0);
+  band_offsets_.assign(bands * stride, 0);
+  for (std::size_t i = 0; i < n; ++i) {
+    for (std::uint32_t k = offsets_[i]; k < offsets_[i + 1]; ++k) {
+      const std::uint32_t j = entries_[k] >> shift_bits;
+      const Vec3& s = shifts[entries_[k] & shift_mask];
+      const double dx = x0_[i] - x0_[j] + s.x;
+      const double dy = y0_[i] - y0_[j] + s.y;
+      const double dz = z0_[i] - z0_[j] + s.z;
+      const double gap = std::sqrt(dx * dx + dy * dy + dz * dz) - cutoff_;
+      std::size_t b = 0;  // the last band whose lower edge b w the gap reaches
+      while (b + 1 < bands && static_cast<double>(b + 1) * width <= gap) ++b;
+      band[k] = static_cast<std::uint8_t>(b);
+      ++band_offsets_[b * stride + i + 1];
+    }
   }
+  // Counts to starts: band b's rows follow all of band b - 1.
+  std::uint32_t total = 0;
+  for (std::size_t b = 0; b < bands; ++b) {
+    band_offsets_[b * stride] = total;
+    for (std::size_t i = 0; i < n; ++i) {
+      total += band_offsets_[b * stride + i + 1];
+      band_offsets_[b * stride + i + 1] = total;
+    }
+  }
+  band_entries_.resize(entries_.size());
+  band_owners_.resize(entries_.size());
+  std::vector<std::uint32_t> fill(bands);
+  for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t b = 0; b < bands; ++b) fill[b] = band_offsets_[b * stride + i];
+    for (std::uint32_t k = offsets_[i]; k < offsets_[i + 1]; ++k) {
+      const std::uint32_t at = fill[band[k]]++;
+      band_entries_[at] = entries_[k];
+      band_owners_[at] = static_cast<std::uint32_t>(i);
+    }
+  }
+}
+
+std::size_t VerletList::bands_in_reach(double max_displacement, const Box& box) const {
+  // How far any pair may have closed since the build, with a margin far above rounding.
+  const double closed =
+      2.0 * max_displacement + std::abs(box.shear_offset() - offset_at_build_) + 1e-9 * (cutoff_ + skin_);
+  if (!(closed < skin_)) return bands;  // also for an infinite or NaN displacement
+  std::size_t reach = 1;                // band 0 holds the pairs in range at the build
+  while (reach < bands && static_cast<double>(reach) * band_width() < closed) ++reach;
+  return reach;
 }
 
 bool VerletList::needs_rebuild(const System& system) const {
@@ -165,7 +215,7 @@ void VerletList::save_state(CheckpointWriter& out) const {
   out.put(offset_at_build_);
 }
 
-void VerletList::restore_state(CheckpointReader& in, std::size_t particles) {
+void VerletList::restore_state(CheckpointReader& in, std::size_t particles, const Box& box) {
   in.expect_tag("verlet_list");
   builds_ = static_cast<std::size_t>(in.get<std::uint64_t>());
   in.get_sized(offsets_, particles + 1, "the neighbour list offsets");
@@ -177,11 +227,11 @@ void VerletList::restore_state(CheckpointReader& in, std::size_t particles) {
   for (const std::uint32_t e : entries_) {
     if ((e >> shift_bits) >= particles) in.fail("neighbour list entry out of range");
   }
-  fill_owners();
   in.get_sized(x0_, particles, "the neighbour list reference positions");
   in.get_sized(y0_, particles, "the neighbour list reference positions");
   in.get_sized(z0_, particles, "the neighbour list reference positions");
   in.get(offset_at_build_);
+  fill_bands(box.length());
 }
 
 }  // namespace enskog

@@ -5,6 +5,12 @@
 // by cell for memory locality. In a sheared box (Lees-Edwards) a build also folds the
 // shear offset, and the offset's growth since the build counts against the skin: a
 // pair across the sliding boundary approaches by it.
+//
+// The pair loop reads the list band by band (band_entries): band b holds the pairs that
+// were farther apart than cutoff + b w at the build, w = skin / bands. Such a pair can
+// only come within the cutoff once 2 D + |offset change| exceeds b w, D the largest
+// displacement since the build; until then its band can be left out with no change to
+// any force (bands_in_reach). Just after a build that leaves out about half the pairs.
 #pragma once
 
 #include <cmath>
@@ -43,11 +49,23 @@ class VerletList {
   [[nodiscard]] std::span<const std::uint32_t> neighbors_of(std::size_t i) const {
     return {entries_.data() + offsets_[i], entries_.data() + offsets_[i + 1]};
   }
-  // The whole list flat, for loops over pairs rather than rows: entries() in row order,
-  // owners()[k] the row (the i) of entries()[k], and row i's entries from row_begin(i).
+  // The whole list in row order, and row i's entries from row_begin(i).
   [[nodiscard]] std::span<const std::uint32_t> entries() const { return entries_; }
-  [[nodiscard]] std::span<const std::uint32_t> owners() const { return owners_; }
   [[nodiscard]] std::size_t row_begin(std::size_t i) const { return offsets_[i]; }
+
+  // The same pairs flat, band after band and in row order within a band, for loops over
+  // pairs rather than rows: band_owners()[k] is the row (the i) of band_entries()[k];
+  // rows [i, j) of band b are the entries [band_begin(b, i), band_begin(b, j)).
+  static constexpr std::size_t bands = 8;
+  [[nodiscard]] std::span<const std::uint32_t> band_entries() const { return band_entries_; }
+  [[nodiscard]] std::span<const std::uint32_t> band_owners() const { return band_owners_; }
+  [[nodiscard]] std::size_t band_begin(std::size_t band, std::size_t i) const {
+    return band_offsets_[band * offsets_.size() + i];
+  }
+  // How many leading bands may hold a pair within the cutoff once no particle has moved
+  // farther than max_displacement from its position at the build (all, if unknown: pass
+  // infinity). The others hold none.
+  [[nodiscard]] std::size_t bands_in_reach(double max_displacement, const Box& box) const;
   [[nodiscard]] std::size_t size() const { return offsets_.empty() ? 0 : offsets_.size() - 1; }
   [[nodiscard]] std::size_t pair_count() const { return entries_.size(); }
   [[nodiscard]] std::size_t builds() const { return builds_; }
@@ -55,7 +73,8 @@ class VerletList {
   // The list as built (rows, reference positions, build count), for checkpoints; a list
   // restored into one of the same cutoff and skin continues exactly.
   void save_state(CheckpointWriter& out) const;
-  void restore_state(CheckpointReader& in, std::size_t particles);
+  // box: the restored system's (its length places the pairs in their bands).
+  void restore_state(CheckpointReader& in, std::size_t particles, const Box& box);
   [[nodiscard]] double skin() const { return skin_; }
 
  private:
@@ -64,8 +83,10 @@ class VerletList {
   void build_rows_from_cells(const System& system, const CellList& cells, double list_range);
   // Rows from any pair search (small boxes, unsorted stores).
   void build_rows_from_pairs(const System& system, double list_range);
-  // owners_ from offsets_ (derived, so checkpoints do not hold it).
-  void fill_owners();
+  // The band view from the rows and the positions at the build (derived, so checkpoints
+  // do not hold it).
+  void fill_bands(double box_length);
+  [[nodiscard]] double band_width() const { return skin_ / static_cast<double>(bands); }
 
   double cutoff_;
   double skin_;
@@ -74,9 +95,10 @@ class VerletList {
   std::size_t builds_ = 0;
   std::vector<std::uint32_t> offsets_;
   std::vector<std::uint32_t> entries_;  // (j << shift_bits) | shift_code
-  std::vector<std::uint32_t> owners_;   // the row of each entry
-  std::vector<double> x0_, y0_, z0_;    // positions at the last build
-  double offset_at_build_ = 0.0;        // the (folded) shear offset at the last build
+  std::vector<std::uint32_t> band_entries_, band_owners_;
+  std::vector<std::uint32_t> band_offsets_;  // bands blocks of size() + 1
+  std::vector<double> x0_, y0_, z0_;         // positions at the last build
+  double offset_at_build_ = 0.0;             // the (folded) shear offset at the last build
 };
 
 }  // namespace enskog

@@ -30,18 +30,21 @@ double kicked_speed2_of(const Particles& p, std::size_t i, double kick) {
   return a * a + b * b + c * c;
 }
 
-// Rows [begin, end) of the list, walked as one flat run of pairs: a loop over rows pays
-// for every row's branch, which is most of the time of a dilute gas (under one pair a
-// row). A plain function with its parameters by value: in a closure over references,
-// every force store could alias a captured double and the compiler would reload them all
-// in the inner loop. Stress: also the stress tensors, the dissipated power and the
-// potential energy, which only sampled steps need (the stress costs 10 % of the loop, the
-// potential a division and two branches a pair in a cohesive gas). Row i's own force is
-// summed apart and added when its row is done, the order of additions of a loop over rows.
+// Rows [begin, end) of the list's first `bands` bands (the others hold no pair in range),
+// walked as one flat run of pairs: a loop over rows pays for every row's branch, which is
+// most of the time of a dilute gas (under one pair a row). A plain function with its
+// parameters by value: in a closure over references, every force store could alias a
+// captured double and the compiler would reload them all in the inner loop. Stress: also
+// the stress tensors, the dissipated power and the potential energy, which only sampled
+// steps need (the stress costs 10 % of the loop, the potential a division and two
+// branches a pair in a cohesive gas). Row i's own force is summed apart and added when
+// its run in a band is done. The order of additions is that of the band view whatever
+// `bands` is, so leaving out bands out of reach changes no bit.
 template <bool Stress>
-PairSums pair_block(Particles& p, const VerletList& list, const NormalContactLaw law, const std::array<Vec3, 27> shifts,
-                    const std::array<double, 27> vx_shifts, const double range2, const double kick,
-                    const std::size_t begin, const std::size_t end, std::vector<DeferredForce>& deferred) {
+PairSums pair_block(Particles& p, const VerletList& list, const std::size_t bands, const NormalContactLaw law,
+                    const std::array<Vec3, 27> shifts, const std::array<double, 27> vx_shifts, const double range2,
+                    const double kick, const std::size_t begin, const std::size_t end,
+                    std::vector<DeferredForce>& deferred) {
   double* __restrict fx = p.fx.data();
   double* __restrict fy = p.fy.data();
   double* __restrict fz = p.fz.data();
@@ -51,72 +54,58 @@ PairSums pair_block(Particles& p, const VerletList& list, const NormalContactLaw
   const double* __restrict vx = p.vx.data();
   const double* __restrict vy = p.vy.data();
   const double* __restrict vz = p.vz.data();
-  const std::uint32_t* __restrict entries = list.entries().data();
-  const std::uint32_t* __restrict owners = list.owners().data();
+  const std::uint32_t* __restrict entries = list.band_entries().data();
+  const std::uint32_t* __restrict owners = list.band_owners().data();
   std::fill(fx + begin, fx + end, 0.0);
   std::fill(fy + begin, fy + end, 0.0);
   std::fill(fz + begin, fz + end, 0.0);
   deferred.clear();
-  const std::size_t first = list.row_begin(begin);
-  const std::size_t last = list.row_begin(end);
   PairSums sums;
-  std::size_t row = end;  // none yet
-  double fxi = 0.0;
-  double fyi = 0.0;
-  double fzi = 0.0;
-  for (std::size_t k = first; k < last; ++k) {
-    const std::uint32_t i = owners[k];
-    if (i != row) {
-      if (row != end) {
-        fx[row] += fxi;
-        fy[row] += fyi;
-        fz[row] += fzi;
+  // With one block the bands' runs are contiguous: one loop.
+  const bool whole = begin == 0 && end == list.size();
+  for (std::size_t b = 0; b < bands; b = whole ? bands : b + 1) {
+    const std::size_t first = list.band_begin(b, begin);
+    const std::size_t last = whole ? list.band_begin(bands - 1, end) : list.band_begin(b, end);
+    for (std::size_t k = first; k < last; ++k) {
+      const std::uint32_t i = owners[k];
+      const std::uint32_t j = entries[k] >> VerletList::shift_bits;
+      const std::uint32_t code = entries[k] & VerletList::shift_mask;
+      const Vec3& s = shifts[code];
+      const double dx = x[i] - x[j] + s.x;
+      const double dy = y[i] - y[j] + s.y;
+      const double dz = z[i] - z[j] + s.z;
+      const double r2 = dx * dx + dy * dy + dz * dz;
+      if (r2 >= range2) continue;
+      const double r = std::sqrt(r2);
+      const double inv_r = 1.0 / r;
+      const PairForce f = law.evaluate(r, [&] {  // through a sliding boundary the image moves at s_y G L
+        return ((vx[i] - vx[j] + vx_shifts[code]) * dx + (vy[i] - vy[j]) * dy + (vz[i] - vz[j]) * dz) * inv_r;
+      });
+      const double overlap = law.diameter - r;
+      if (overlap > 0.0) {
+        ++sums.contacts;
+        sums.max_overlap = std::max(sums.max_overlap, overlap);
+        if constexpr (Stress) {
+          sums.stress_contact.add_outer(f.contact * inv_r, dx, dy, dz);
+          sums.dissipation += f.dissipation;
+        }
       }
-      row = i;
-      fxi = fyi = fzi = 0.0;
-    }
-    const std::uint32_t j = entries[k] >> VerletList::shift_bits;
-    const std::uint32_t code = entries[k] & VerletList::shift_mask;
-    const Vec3& s = shifts[code];
-    const double dx = x[i] - x[j] + s.x;
-    const double dy = y[i] - y[j] + s.y;
-    const double dz = z[i] - z[j] + s.z;
-    const double r2 = dx * dx + dy * dy + dz * dz;
-    if (r2 >= range2) continue;
-    const double r = std::sqrt(r2);
-    const double inv_r = 1.0 / r;
-    const PairForce f = law.evaluate(r, [&] {  // through a sliding boundary the image moves at s_y G L
-      return ((vx[i] - vx[j] + vx_shifts[code]) * dx + (vy[i] - vy[j]) * dy + (vz[i] - vz[j]) * dz) * inv_r;
-    });
-    const double overlap = law.diameter - r;
-    if (overlap > 0.0) {
-      ++sums.contacts;
-      sums.max_overlap = std::max(sums.max_overlap, overlap);
-      if constexpr (Stress) {
-        sums.stress_contact.add_outer(f.contact * inv_r, dx, dy, dz);
-        sums.dissipation += f.dissipation;
+      sums.virial_contact += f.contact * r;
+      sums.virial_cohesive += f.cohesive * r;
+      if constexpr (Stress) sums.stress_cohesive.add_outer(f.cohesive * inv_r, dx, dy, dz);
+      if constexpr (Stress) sums.potential += law.potential(r);
+      const double scale = (f.contact + f.cohesive) * inv_r;
+      fx[i] += scale * dx;
+      fy[i] += scale * dy;
+      fz[i] += scale * dz;
+      if (j < end) {  // j > i always (half list): in this block or a later one
+        fx[j] -= scale * dx;
+        fy[j] -= scale * dy;
+        fz[j] -= scale * dz;
+      } else {
+        deferred.push_back({j, scale * dx, scale * dy, scale * dz});
       }
     }
-    sums.virial_contact += f.contact * r;
-    sums.virial_cohesive += f.cohesive * r;
-    if constexpr (Stress) sums.stress_cohesive.add_outer(f.cohesive * inv_r, dx, dy, dz);
-    if constexpr (Stress) sums.potential += law.potential(r);
-    const double scale = (f.contact + f.cohesive) * inv_r;
-    fxi += scale * dx;
-    fyi += scale * dy;
-    fzi += scale * dz;
-    if (j < end) {  // j > i always (half list): in this block or a later one
-      fx[j] -= scale * dx;
-      fy[j] -= scale * dy;
-      fz[j] -= scale * dz;
-    } else {
-      deferred.push_back({j, scale * dx, scale * dy, scale * dz});
-    }
-  }
-  if (row != end) {
-    fx[row] += fxi;
-    fy[row] += fyi;
-    fz[row] += fzi;
   }
   // |v + kick F|^2 once the block's rows are done (j > i: a row completes its own force),
   // in a loop of its own, apart from the rows' branches; same order of additions.
@@ -142,7 +131,7 @@ PairForces::PairForces(int threads) : threads_(std::max(threads, 1)) {
 }
 
 PairSums PairForces::compute(System& system, const VerletList& list, const NormalContactLaw& law, double kick,
-                             bool with_stress) {
+                             bool with_stress, std::size_t bands) {
   auto& p = system.particles;
   const auto shifts = shift_table(system.box);
   const auto vx_shifts = velocity_shift_table(system.box);
@@ -151,9 +140,10 @@ PairSums PairForces::compute(System& system, const VerletList& list, const Norma
 
   for_each_chunk(n, threads_, [&](std::size_t begin, std::size_t end, int k) {
     const auto kk = static_cast<std::size_t>(k);
-    partial_[kk] = with_stress
-                       ? pair_block<true>(p, list, law, shifts, vx_shifts, range2, kick, begin, end, deferred_[kk])
-                       : pair_block<false>(p, list, law, shifts, vx_shifts, range2, kick, begin, end, deferred_[kk]);
+    partial_[kk] =
+        with_stress
+            ? pair_block<true>(p, list, bands, law, shifts, vx_shifts, range2, kick, begin, end, deferred_[kk])
+            : pair_block<false>(p, list, bands, law, shifts, vx_shifts, range2, kick, begin, end, deferred_[kk]);
   });
 
   if (threads_ > 1) {

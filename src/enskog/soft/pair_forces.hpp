@@ -35,8 +35,10 @@ class PairForces {
   // lower index), so each thread's block then sums |v + kick F|^2, the kinetic energy the
   // integrator needs after its half kick (kick = dt / 2m), while v and F are in cache.
   // Without with_stress the stress tensors, the dissipation and the potential stay zero.
+  // Only the list's first `bands` bands are read: the caller vouches that the others hold
+  // no pair within range (VerletList::bands_in_reach); the result is the same bit for bit.
   PairSums compute(System& system, const VerletList& list, const NormalContactLaw& law, double kick = 0.0,
-                   bool with_stress = true);
+                   bool with_stress = true, std::size_t bands = VerletList::bands);
   [[nodiscard]] int threads() const { return threads_; }
 
  private:

@@ -1,7 +1,9 @@
 #include "enskog/soft/soft_sphere_engine.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
+#include <limits>
 
 #include "enskog/core/parallel.hpp"
 
@@ -36,15 +38,16 @@ KickArrays kick_arrays(const VelocityKicks& k) {
 }
 
 // v = s (v + hp F) + scale dv - mean + h F;  x += dt v (a driver's kicks, only where Kicked).
-// Returns 1 if a particle is now farther than sqrt(limit2) from its position at the last
-// list build.
+// Returns the largest squared distance of a particle from its position at the last list
+// build.
 // Where Kicked, *work gets the sum of v . (dv - mean) with v before the kicks (for the
 // driver's energy account).
 template <bool Kicked>
-[[gnu::noinline]] int kick_drift(std::size_t begin, std::size_t end, VelocityArrays v, ForceArrays f, KickArrays kick,
-                                 double* __restrict x, double* __restrict y, double* __restrict z,
-                                 const double* __restrict x0, const double* __restrict y0, const double* __restrict z0,
-                                 double hp, double scale, double h, double dt, double limit2, double* work) {
+[[gnu::noinline]] double kick_drift(std::size_t begin, std::size_t end, VelocityArrays v, ForceArrays f,
+                                    KickArrays kick, double* __restrict x, double* __restrict y, double* __restrict z,
+                                    const double* __restrict x0, const double* __restrict y0,
+                                    const double* __restrict z0, double hp, double scale, double h, double dt,
+                                    double* work) {
   double* __restrict vx = v.vx;
   double* __restrict vy = v.vy;
   double* __restrict vz = v.vz;
@@ -54,9 +57,9 @@ template <bool Kicked>
   const float* __restrict dvx = kick.dvx;
   const float* __restrict dvy = kick.dvy;
   const float* __restrict dvz = kick.dvz;
-  std::int64_t flag = 0;  // as wide as a double, so the vectoriser can pair them
+  double moved2 = 0.0;
   double dot = 0.0;
-#pragma omp simd reduction(| : flag) reduction(+ : dot)
+#pragma omp simd reduction(max : moved2) reduction(+ : dot)
   for (std::size_t i = begin; i < end; ++i) {
     double vxi = (vx[i] + hp * fx[i]) * scale;
     double vyi = (vy[i] + hp * fy[i]) * scale;
@@ -85,10 +88,10 @@ template <bool Kicked>
     const double dx = xi - x0[i];
     const double dy = yi - y0[i];
     const double dz = zi - z0[i];
-    flag |= static_cast<std::int64_t>(dx * dx + dy * dy + dz * dz > limit2);
+    moved2 = std::max(moved2, dx * dx + dy * dy + dz * dz);
   }
   if constexpr (Kicked) *work = dot;
-  return flag != 0 ? 1 : 0;
+  return moved2;
 }
 
 // v = s (v + h F) + scale dv - mean; returns the sum of v . (dv - mean) with v before the kicks.
@@ -131,8 +134,8 @@ SoftSphereEngine::SoftSphereEngine(System& system, const NormalContactLaw& law, 
       driver_(driver),
       neighbors_(law.range(), settings.skin, settings.sort_by_cell, settings.threads),
       forces_(settings.threads),
-      chunk_flags_(static_cast<std::size_t>(std::max(settings.threads, 1)), 0),
-      chunk_work_(chunk_flags_.size(), 0.0) {
+      chunk_moved2_(static_cast<std::size_t>(std::max(settings.threads, 1)), 0.0),
+      chunk_work_(chunk_moved2_.size(), 0.0) {
   neighbors_.build(system_);
   compute_forces(true);
 }
@@ -172,15 +175,14 @@ void SoftSphereEngine::half_kick_and_drift() {
   const double* x0 = neighbors_.reference_x().data();
   const double* y0 = neighbors_.reference_y().data();
   const double* z0 = neighbors_.reference_z().data();
-  // Only "did anyone move more than skin/2" matters; an integer flag keeps the loop
-  // vectorisable where a running maximum would not be.
-  // A sheared box's offset moves with the positions; its change since the list was
-  // built counts against the skin (VerletList::move_limit).
+  // The largest displacement since the list was built says whether to rebuild it
+  // (beyond skin/2) and, if not, which of its bands the pair loop must read. A sheared
+  // box's offset moves with the positions; its change since the list was built counts
+  // against the skin (VerletList::move_limit).
   system_.box.advance_shear(dt);
   const double limit = neighbors_.move_limit(system_.box);
-  const double limit2 = limit > 0.0 ? limit * limit : -1.0;  // -1: every particle "moved far"
 
-  auto& moved_far = chunk_flags_;
+  auto& moved2 = chunk_moved2_;
   const VelocityArrays v{p.vx.data(), p.vy.data(), p.vz.data()};
   const ForceArrays f{p.fx.data(), p.fy.data(), p.fz.data()};
   double* x = p.x.data();
@@ -191,24 +193,27 @@ void SoftSphereEngine::half_kick_and_drift() {
   auto& work = chunk_work_;
   for_each_chunk(p.size(), settings_.threads, [&](std::size_t begin, std::size_t end, int k) {
     const auto c = static_cast<std::size_t>(k);
-    moved_far[c] =
-        kicked ? kick_drift<true>(begin, end, v, f, kick, x, y, z, x0, y0, z0, hp, scale, h, dt, limit2, &work[c])
-               : kick_drift<false>(begin, end, v, f, kick, x, y, z, x0, y0, z0, hp, scale, h, dt, limit2, nullptr);
+    moved2[c] = kicked ? kick_drift<true>(begin, end, v, f, kick, x, y, z, x0, y0, z0, hp, scale, h, dt, &work[c])
+                       : kick_drift<false>(begin, end, v, f, kick, x, y, z, x0, y0, z0, hp, scale, h, dt, nullptr);
   });
   if (kicked) report_kick_work();
   pending_kicks_ = nullptr;
   kick_pending_ = false;
   pending_scale_ = 1.0;
-  needs_rebuild_ = false;
-  for (const int f : moved_far) needs_rebuild_ = needs_rebuild_ || f != 0;
+  const double farthest2 = *std::max_element(moved2.begin(), moved2.end());
+  needs_rebuild_ = !(limit > 0.0) || farthest2 > limit * limit;
+  max_displacement_ = std::sqrt(farthest2);
 }
 
 void SoftSphereEngine::update_neighbors_if_needed() {
-  if (needs_rebuild_) neighbors_.build(system_);
+  if (!needs_rebuild_) return;
+  neighbors_.build(system_);
+  max_displacement_ = 0.0;
 }
 
 void SoftSphereEngine::compute_forces(bool with_stress) {
-  pair_sums_ = forces_.compute(system_, neighbors_, law_, 0.5 * settings_.dt / system_.mass, with_stress);
+  const std::size_t bands = neighbors_.bands_in_reach(max_displacement_, system_.box);
+  pair_sums_ = forces_.compute(system_, neighbors_, law_, 0.5 * settings_.dt / system_.mass, with_stress, bands);
 }
 
 void SoftSphereEngine::measure_half_kicked_energy() {
@@ -278,7 +283,8 @@ void SoftSphereEngine::save_state(CheckpointWriter& out) const {
 
 void SoftSphereEngine::restore_state(CheckpointReader& in) {
   in.expect_tag("soft_engine");
-  neighbors_.restore_state(in, system_.size());
+  neighbors_.restore_state(in, system_.size(), system_.box);
+  max_displacement_ = std::numeric_limits<double>::infinity();  // unknown until the next drift: every band
   in.get(pair_sums_);
   in.get(kinetic_energy_);
   in.get(needs_rebuild_);

@@ -85,7 +85,8 @@ class SoftSphereEngine {
   bool kick_pending_ = false;                     // v lacks the second half kick h F ...
   double pending_scale_ = 1.0;                    // ... and then the driver's factor
   const VelocityKicks* pending_kicks_ = nullptr;  // ... and then the driver's kicks
-  std::vector<int> chunk_flags_;                  // one per thread: did any of its particles move far
+  double max_displacement_ = 0.0;                 // farthest any particle is from where the list was built
+  std::vector<double> chunk_moved2_;              // one per thread: the farthest squared, of its particles
   std::vector<double> chunk_work_;                // one per thread: sum of v . dv of the kicks it added
   std::uint64_t steps_ = 0;
 };
