@@ -99,10 +99,17 @@ TEST_F(QuickReproduction, Fig3SoftAndHardOnCarnahanStarlingThenOnTheSolidBranch)
   const enskog::testing::ReferenceTable fluid("eos_fluid.csv");
   const enskog::testing::ReferenceTable solid("eos_solid_speedy.csv");
   auto data = read_series(dir_ / "data" / "fig03.csv");
+  // Within 2 % of Carnahan-Starling plus three of the point's standard errors: one quick
+  // run is one trajectory. At phi = 0.4 the soft spheres' y over run.seed = 1 ... 10 was
+  // 0.966 to 1.005 of CS (mean 0.983, standard deviation 0.011; AMD EPYC): a bound of
+  // 2 % alone failed one run in five.
   for (const double phi : {0.1, 0.2, 0.3, 0.4, 0.45}) {
     const double cs = fluid.lookup("phi", phi, "y_CS");
-    EXPECT_NEAR(at(data["soft"], phi, 1) / cs, 1.0, 0.02) << phi;
-    EXPECT_NEAR(at(data["hard"], phi, 1) / cs, 1.0, 0.02) << phi;
+    for (const char* model : {"soft", "hard"}) {
+      const double y = at(data[model], phi, 1);
+      const double y_err = at(data[model], phi, 2);
+      EXPECT_NEAR(y / cs, 1.0, 0.02 + 3.0 * y_err / cs) << model << " " << phi << ": " << y << " +- " << y_err;
+    }
   }
   for (const double phi : {0.55, 0.6}) {
     const double y_solid = solid.lookup("phi", phi, "y");
