@@ -23,7 +23,9 @@ struct HamakerCohesion {
 
   [[nodiscard]] bool active() const { return hamaker > 0.0; }
   // A L / 12 with L = length_factor d: F = -ad12 / Z^2 above Z0, U(Z0) = -ad12 / Z0.
-  [[nodiscard]] double ad12() const { return hamaker * length_factor * diameter / 12.0; }
+  // (A product, not a quotient: the pair loop evaluates it for every cohesive pair, and a
+  // division there costs as much as the force itself.)
+  [[nodiscard]] double ad12() const { return hamaker * length_factor * diameter * (1.0 / 12.0); }
 
   // Signed force along the line of centres, negative (attractive) for Z < Z_max.
   [[nodiscard]] double force(double surface_distance) const {
