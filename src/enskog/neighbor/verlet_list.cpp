@@ -1,6 +1,7 @@
 #include "enskog/neighbor/verlet_list.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "enskog/core/error.hpp"
@@ -141,23 +142,26 @@ void VerletList::fill_bands(double box_length) {
   at_build.set_shear_offset(offset_at_build_);
   const auto shifts = shift_table(at_build);
   const double width = band_width();
-  std::vector<std::uint8_t> band(entries_.size(), 0);
+  band_.resize(entries_.size());
   band_offsets_.assign(bands * stride, 0);
-  for (std::size_t i = 0; i < n; ++i) {
-    for (std::uint32_t k = offsets_[i]; k < offsets_[i + 1]; ++k) {
-      const std::uint32_t j = entries_[k] >> shift_bits;
-      const Vec3& s = shifts[entries_[k] & shift_mask];
-      const double dx = x0_[i] - x0_[j] + s.x;
-      const double dy = y0_[i] - y0_[j] + s.y;
-      const double dz = z0_[i] - z0_[j] + s.z;
-      const double gap = std::sqrt(dx * dx + dy * dy + dz * dz) - cutoff_;
-      std::size_t b = 0;  // the last band whose lower edge b w the gap reaches
-      while (b + 1 < bands && static_cast<double>(b + 1) * width <= gap) ++b;
-      band[k] = static_cast<std::uint8_t>(b);
-      ++band_offsets_[b * stride + i + 1];
+  // Rows are independent: each thread places its rows' pairs in their bands ...
+  for_each_chunk(n, threads_, [&](std::size_t begin, std::size_t end, int /*k*/) {
+    for (std::size_t i = begin; i < end; ++i) {
+      for (std::uint32_t k = offsets_[i]; k < offsets_[i + 1]; ++k) {
+        const std::uint32_t j = entries_[k] >> shift_bits;
+        const Vec3& s = shifts[entries_[k] & shift_mask];
+        const double dx = x0_[i] - x0_[j] + s.x;
+        const double dy = y0_[i] - y0_[j] + s.y;
+        const double dz = z0_[i] - z0_[j] + s.z;
+        const double gap = std::sqrt(dx * dx + dy * dy + dz * dz) - cutoff_;
+        std::size_t b = 0;  // the last band whose lower edge b w the gap reaches
+        while (b + 1 < bands && static_cast<double>(b + 1) * width <= gap) ++b;
+        band_[k] = static_cast<std::uint8_t>(b);
+        ++band_offsets_[b * stride + i + 1];
+      }
     }
-  }
-  // Counts to starts: band b's rows follow all of band b - 1.
+  });
+  // ... the counts become starts, band b's rows after all of band b - 1 ...
   std::uint32_t total = 0;
   for (std::size_t b = 0; b < bands; ++b) {
     band_offsets_[b * stride] = total;
@@ -166,17 +170,20 @@ void VerletList::fill_bands(double box_length) {
       band_offsets_[b * stride + i + 1] = total;
     }
   }
+  // ... and each thread copies its rows' pairs to their places.
   band_entries_.resize(entries_.size());
   band_owners_.resize(entries_.size());
-  std::vector<std::uint32_t> fill(bands);
-  for (std::size_t i = 0; i < n; ++i) {
-    for (std::size_t b = 0; b < bands; ++b) fill[b] = band_offsets_[b * stride + i];
-    for (std::uint32_t k = offsets_[i]; k < offsets_[i + 1]; ++k) {
-      const std::uint32_t at = fill[band[k]]++;
-      band_entries_[at] = entries_[k];
-      band_owners_[at] = static_cast<std::uint32_t>(i);
+  for_each_chunk(n, threads_, [&](std::size_t begin, std::size_t end, int /*k*/) {
+    std::array<std::uint32_t, bands> fill{};
+    for (std::size_t i = begin; i < end; ++i) {
+      for (std::size_t b = 0; b < bands; ++b) fill[b] = band_offsets_[b * stride + i];
+      for (std::uint32_t k = offsets_[i]; k < offsets_[i + 1]; ++k) {
+        const std::uint32_t at = fill[band_[k]]++;
+        band_entries_[at] = entries_[k];
+        band_owners_[at] = static_cast<std::uint32_t>(i);
+      }
     }
-  }
+  });
 }
 
 std::size_t VerletList::bands_in_reach(double max_displacement, const Box& box) const {

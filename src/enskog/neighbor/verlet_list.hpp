@@ -56,7 +56,7 @@ class VerletList {
   // The same pairs flat, band after band and in row order within a band, for loops over
   // pairs rather than rows: band_owners()[k] is the row (the i) of band_entries()[k];
   // rows [i, j) of band b are the entries [band_begin(b, i), band_begin(b, j)).
-  static constexpr std::size_t bands = 8;
+  static constexpr std::size_t bands = 8;  // at most 256 (a band is a byte)
   [[nodiscard]] std::span<const std::uint32_t> band_entries() const { return band_entries_; }
   [[nodiscard]] std::span<const std::uint32_t> band_owners() const { return band_owners_; }
   [[nodiscard]] std::size_t band_begin(std::size_t band, std::size_t i) const {
@@ -97,6 +97,7 @@ class VerletList {
   std::vector<std::uint32_t> entries_;  // (j << shift_bits) | shift_code
   std::vector<std::uint32_t> band_entries_, band_owners_;
   std::vector<std::uint32_t> band_offsets_;  // bands blocks of size() + 1
+  std::vector<std::uint8_t> band_;           // scratch of fill_bands: each entry's band
   std::vector<double> x0_, y0_, z0_;         // positions at the last build
   double offset_at_build_ = 0.0;             // the (folded) shear offset at the last build
 };

@@ -107,9 +107,10 @@ PairSums pair_block(Particles& p, const VerletList& list, const std::size_t band
       }
     }
   }
-  // |v + kick F|^2 once the block's rows are done (j > i: a row completes its own force),
-  // in a loop of its own, apart from the rows' branches; same order of additions.
+  // |v + kick F|^2 once the block's forces are done, in a loop of its own that sums in
+  // vector lanes (a serial chain of additions was 7 % of a dilute gas's run).
   double speed2 = 0.0;
+#pragma omp simd reduction(+ : speed2)
   for (std::size_t i = begin; i < end; ++i) {
     const double ax = vx[i] + kick * fx[i];
     const double ay = vy[i] + kick * fy[i];
