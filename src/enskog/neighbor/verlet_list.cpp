@@ -141,7 +141,9 @@ void VerletList::fill_bands(double box_length) {
   Box at_build(box_length);
   at_build.set_shear_offset(offset_at_build_);
   const auto shifts = shift_table(at_build);
-  const double width = band_width();
+  // Band b >= 1 starts at (cutoff + b w)^2: squared distances need no square root.
+  std::array<double, bands> lower2{};
+  for (std::size_t b = 0; b < bands; ++b) lower2[b] = std::pow(cutoff_ + static_cast<double>(b) * band_width(), 2);
   band_.resize(entries_.size());
   band_offsets_.assign(bands * stride, 0);
   // Rows are independent: each thread places its rows' pairs in their bands ...
@@ -153,9 +155,9 @@ void VerletList::fill_bands(double box_length) {
         const double dx = x0_[i] - x0_[j] + s.x;
         const double dy = y0_[i] - y0_[j] + s.y;
         const double dz = z0_[i] - z0_[j] + s.z;
-        const double gap = std::sqrt(dx * dx + dy * dy + dz * dz) - cutoff_;
-        std::size_t b = 0;  // the last band whose lower edge b w the gap reaches
-        while (b + 1 < bands && static_cast<double>(b + 1) * width <= gap) ++b;
+        const double r2 = dx * dx + dy * dy + dz * dz;
+        std::size_t b = 0;  // the last band whose lower edge the pair reaches
+        while (b + 1 < bands && lower2[b + 1] <= r2) ++b;
         band_[k] = static_cast<std::uint8_t>(b);
         ++band_offsets_[b * stride + i + 1];
       }
