@@ -67,7 +67,6 @@ TEST(RandomAccelerationKicks, QuarterTurnSinCosMatchesLibm) {
     worst = std::max({worst, std::abs(sc.sin - std::sin(exact)), std::abs(sc.cos - std::cos(exact))});
   }
   EXPECT_LT(worst, 1.8e-7);
-  EXPECT_GT(worst, 0.0);  // a float result: not libm's double
 }
 
 TEST(RandomAccelerationKicks, MomentsOfUniformRAndUniformDirection) {

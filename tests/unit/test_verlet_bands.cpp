@@ -102,6 +102,35 @@ TEST(VerletBands, BandsOutOfReachHoldNoPairInRange) {
   }
 }
 
+// Two spheres head on: at the build 3.5 band widths beyond the cutoff (band 3), each
+// then moves 1.8 widths towards the other, so that they overlap. A bound that counted
+// one displacement instead of two would leave band 3 out and lose the contact.
+TEST(VerletBands, TwoSpheresClosingHeadOnStayInReach) {
+  const NormalContactLaw law = paper_contact_law(0.0);
+  const double skin = 0.1;
+  const double w = skin / static_cast<double>(VerletList::bands);
+  System s;
+  s.particles.resize(2);
+  s.box = Box(20.0);
+  const double r0 = law.range() + 3.5 * w;
+  s.particles.set_position(0, {10.0 - 0.5 * r0, 10.0, 10.0});
+  s.particles.set_position(1, {10.0 + 0.5 * r0, 10.0, 10.0});
+  VerletList list(law.range(), skin);
+  list.build(s);
+  ASSERT_EQ(list.pair_count(), 1U);
+  ASSERT_EQ(list.band_begin(3, 0), 0U);  // the pair is the first entry of band 3
+  ASSERT_EQ(list.band_begin(3, 2), 1U);
+  const double move = 1.8 * w;
+  const std::size_t left = s.particles.x[0] < s.particles.x[1] ? 0 : 1;  // the build may reorder them
+  s.particles.x[left] += move;
+  s.particles.x[1 - left] -= move;
+  std::size_t reach = 0;
+  EXPECT_TRUE(reach_reads_all_it_must(s, list, law, move, 1, reach));
+  EXPECT_EQ(reach, 4U);
+  EXPECT_GT(std::abs(s.particles.fx[0]), 0.0);            // they touch
+  EXPECT_LT(list.bands_in_reach(0.5 * move, s.box), 4U);  // half the closing: band 3 left out
+}
+
 // In a sheared box a pair across the sliding boundary also closes by the offset's change:
 // with no particle moved, the reach grows with it, and reading only the first band (as a
 // reach blind to the offset would) loses pairs.

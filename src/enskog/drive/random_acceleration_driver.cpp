@@ -24,12 +24,12 @@ inline float symmetric24(std::uint32_t bits) {
 
 struct KickSums {
   Vec3 sum;       // of the kicks
-  double square;  // of their squares
+  double square;  // of their squared lengths, in double from the floats stored
 };
 
 // dv = R u, in units of the kick a dt, from three words per particle, and their sums:
 // R from r_bits; u by Archimedes' theorem, its z uniform in [-1, 1) (z_bits) and its
-// azimuth uniform (phi_bits: the top two bits a quarter turn, the next 22 an angle t in
+// azimuth uniform (phi_bits: the top two bits a quarter turn, the next 24 an angle t in
 // [-pi/4, pi/4), whose sine and cosine a polynomial gives). Single precision (24 bits of
 // each draw) does the work of eight particles per AVX2 instruction; a step's kicks are
 // random numbers, and 24 bits resolve their law as finely as any run samples it. No
@@ -61,7 +61,7 @@ struct KickSums {
     sx += static_cast<double>(x);
     sy += static_cast<double>(y);
     sz += static_cast<double>(z);
-    sq += static_cast<double>(r * r);  // |u| = 1
+    sq += static_cast<double>(x) * x + static_cast<double>(y) * y + static_cast<double>(z) * z;
   }
   return {{sx, sy, sz}, sq};
 }
