@@ -20,6 +20,7 @@
 #include <sstream>
 #include <string>
 #include <thread>
+#include <utility>
 #include <vector>
 
 #include "../test_support.hpp"
@@ -192,8 +193,7 @@ checkpoint_every = 5000
 
 // Lees-Edwards: the shear offset, the list's offset at its build, the peculiar driving
 // and the shear observer all come back.
-TEST(CheckpointCli, SoftShearedKilledAndResumedIsIdentical) {
-  expect_exact_resume("soft_sheared", R"(
+const std::string soft_sheared_config = R"(
 [system]
 n_particles = 256
 phi = 0.3
@@ -211,7 +211,24 @@ equilibration_steps = 4000
 steps = 60000
 sample_every = 50
 checkpoint_every = 5000
-)");
+)";
+
+TEST(CheckpointCli, SoftShearedKilledAndResumedIsIdentical) {
+  expect_exact_resume("soft_sheared", soft_sheared_config);
+}
+
+// The offset is folded into [-L/2, L/2) only at list builds. The checkpoint here comes
+// 10 steps after the offset passed L/2 (at 1 / (2 G dt) = 100 000 steps, whatever L),
+// before the next build (checkpoints fall on samples, every 10 steps): the resumed run
+// must keep the unfolded offset too. Without that it failed: it rebuilt the list at once.
+TEST(CheckpointCli, SoftShearedResumedJustPastHalfABoxOfOffsetIsIdentical) {
+  std::string text = soft_sheared_config;
+  for (const auto& [from, to] : {std::pair<std::string, std::string>{"steps = 60000", "steps = 140000"},
+                                 {"sample_every = 50", "sample_every = 10"},
+                                 {"checkpoint_every = 5000", "checkpoint_every = 100010"}}) {
+    text.replace(text.find(from), from.size(), to);
+  }
+  expect_exact_resume("soft_sheared_half_box", text);
 }
 
 // The event-driven engine in a sheared box: the offset's reference, the next shear

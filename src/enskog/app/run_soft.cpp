@@ -83,10 +83,17 @@ void run_soft_model(RunContext& ctx) {
   engine_settings.skin = config.run.skin;
   engine_settings.threads = threads_to_use(config.run.threads, system.size());
   engine_settings.max_overlap = config.run.max_overlap * system.diameter;
-  // The engine's constructor builds the list (reordering the store) and computes forces;
-  // a resumed run then puts back the checkpoint's store and the engine's state.
+  // The engine's constructor builds the list (reordering the store and folding a sheared
+  // box's offset) and computes forces; a resumed run then puts back the checkpoint's
+  // store, box and engine state. (The offset grows between builds: folded at once, one
+  // that had passed L/2 since the last build would come back less L and force a rebuild
+  // the uninterrupted run did not make.)
   std::optional<Particles> restored;
-  if (ctx.resume != nullptr) restored = system.particles;
+  std::optional<Box> restored_box;
+  if (ctx.resume != nullptr) {
+    restored = system.particles;
+    restored_box = system.box;
+  }
   SoftSphereEngine engine(system, law, engine_settings, *driver);
 
   const auto equilibration = static_cast<std::uint64_t>(config.run.equilibration_steps);
@@ -109,6 +116,7 @@ void run_soft_model(RunContext& ctx) {
   if (ctx.resume != nullptr) {
     CheckpointReader& in = *ctx.resume;
     system.particles = std::move(*restored);
+    system.box = *restored_box;
     in.expect_tag("soft_run");
     in.get(step);
     in.get(wall_before);
