@@ -3,8 +3,6 @@
 // files, removes the directory and returns summary.json.
 #pragma once
 
-#include <unistd.h>
-
 #include <filesystem>
 #include <functional>
 #include <string>

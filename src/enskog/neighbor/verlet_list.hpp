@@ -10,7 +10,9 @@
 // were farther apart than cutoff + b w at the build, w = skin / bands. Such a pair can
 // only come within the cutoff once 2 D + |offset change| exceeds b w, D the largest
 // displacement since the build; until then its band can be left out with no change to
-// any force (bands_in_reach). Just after a build that leaves out about half the pairs.
+// any force (bands_in_reach). Over the steps between builds the pair loop then reads 70 %
+// of the listed pairs in a dense driven gas (phi = 0.6) and 95 % in a cohesive one, whose
+// pairs mostly sit within its longer range.
 #pragma once
 
 #include <cmath>
@@ -49,10 +51,6 @@ class VerletList {
   [[nodiscard]] std::span<const std::uint32_t> neighbors_of(std::size_t i) const {
     return {entries_.data() + offsets_[i], entries_.data() + offsets_[i + 1]};
   }
-  // The whole list in row order, and row i's entries from row_begin(i).
-  [[nodiscard]] std::span<const std::uint32_t> entries() const { return entries_; }
-  [[nodiscard]] std::size_t row_begin(std::size_t i) const { return offsets_[i]; }
-
   // The same pairs flat, band after band and in row order within a band, for loops over
   // pairs rather than rows: band_owners()[k] is the row (the i) of band_entries()[k];
   // rows [i, j) of band b are the entries [band_begin(b, i), band_begin(b, j)).

@@ -30,9 +30,10 @@ class PairForces {
  public:
   explicit PairForces(int threads = 1);
 
-  // Overwrites the forces in system.particles and returns the pair sums. A particle's
-  // force is final once its own row is done (the half list holds each pair under the
-  // lower index), so each thread's block then sums |v + kick F|^2, the kinetic energy the
+  // Overwrites the forces in system.particles and returns the pair sums. The forces of a
+  // thread's block of rows are final once the block's pairs are done (the half list holds
+  // each pair under the lower index; a partner in a later block gets its share deferred to
+  // that block's owner), so each block then sums |v + kick F|^2, the kinetic energy the
   // integrator needs after its half kick (kick = dt / 2m), while v and F are in cache.
   // Without with_stress the stress tensors, the dissipation and the potential stay zero.
   // Only the list's first `bands` bands are read: the caller vouches that the others hold
