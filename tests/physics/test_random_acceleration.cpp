@@ -3,10 +3,15 @@
 //
 // One run's mean T carries the gas's own slow fluctuations of T, which no driver that
 // keeps eq 26's law can remove: at N = 500, e = 0.9 and 1e5 + 3e5 steps, single runs at a
-// fixed amplitude scatter by about 2 % at phi = 0.3 and the tuned ones by 2.4 %, by about
-// 0.6 % at phi = 0.45 and 0.54 (AMD EPYC, release build). The mean over four seeds is
-// held within 1 % of the target where the paper drives by random acceleration
-// (phi >= 0.45), and within 2.5 % (twice its scatter) at phi = 0.3; each run within 5 %.
+// fixed amplitude scatter by about 2 % at phi = 0.3 and the tuned ones by 2.4 %, by
+// 0.7-1.0 % at phi = 0.45 (48 tuned runs of `enskog run`: mean 0.997 +- 0.0013) and
+// about as much at 0.54 (AMD EPYC, release build). The mean over sixteen seeds (its
+// scatter a quarter of a run's) is held within 1 % of the target where the paper drives
+// by random acceleration (phi >= 0.45), four of its standard errors, and within 2.5 %
+// at phi = 0.3; each run within 5 %. Four seeds were too few: a change in the last bits
+// of the kicks moved their mean at 0.45 from 1.005 to 0.988. A run's amplitude moves
+// while measuring by 1.7 % (sd over these seeds) at phi = 0.3, 0.7 % and 0.4 % at 0.45
+// and 0.54: the bounds are four of those and more.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -22,14 +27,15 @@ namespace {
 
 struct TargetCase {
   double phi;
-  double tolerance;  // on the mean T over the seeds
+  double tolerance;    // on the mean T over the seeds
+  double most_change;  // of a run's amplitude while measuring
 };
 
 class TunedRandomAcceleration : public ::testing::TestWithParam<TargetCase> {};
 
 TEST_P(TunedRandomAcceleration, MeanTemperatureOverSeedsOnTheTarget) {
   const double phi = GetParam().phi;
-  const int seeds = 4;
+  const int seeds = 16;
   double mean_t = 0.0;
   for (int seed = 1; seed <= seeds; ++seed) {
     RunConfig c;
@@ -52,8 +58,9 @@ TEST_P(TunedRandomAcceleration, MeanTemperatureOverSeedsOnTheTarget) {
     EXPECT_TRUE(summary["driver"]["amplitude_tuned"].get<bool>());
     EXPECT_GT(summary["driver"]["amplitude"].get<double>(), 0.0);
     // Settled: the amplitude moves by little while measuring.
-    EXPECT_LT(std::abs(summary["driver"]["amplitude_change_while_measuring"].get<double>()), 0.03);
+    EXPECT_LT(std::abs(summary["driver"]["amplitude_change_while_measuring"].get<double>()), GetParam().most_change);
     RecordProperty("T_seed_" + std::to_string(seed), ::testing::PrintToString(t));
+
     mean_t += t / seeds;
     std::filesystem::remove_all(o.out_dir);
   }
@@ -62,7 +69,8 @@ TEST_P(TunedRandomAcceleration, MeanTemperatureOverSeedsOnTheTarget) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Phi, TunedRandomAcceleration,
-                         ::testing::Values(TargetCase{0.3, 0.025}, TargetCase{0.45, 0.01}, TargetCase{0.54, 0.01}));
+                         ::testing::Values(TargetCase{0.3, 0.025, 0.07}, TargetCase{0.45, 0.01, 0.03},
+                                           TargetCase{0.54, 0.01, 0.03}));
 
 TEST(RandomAcceleration, KicksAddNoMomentum) {
   System s = make_positions("fcc", 500, 0.3, 2.0, 3);

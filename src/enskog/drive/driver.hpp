@@ -17,9 +17,10 @@ namespace enskog {
 
 // One velocity change per particle, scale dv_i - mean: three arrays of the system's size
 // in units of scale, and their mean, which whoever adds the kicks subtracts (a pass of its
-// own less). Single precision halves what the pass reads; the kicks are random anyway.
+// own less). The dv_i are integers (fixed point, 32 bits): half what doubles would make
+// the pass read, and their sums, of which the mean is made, are exact.
 struct VelocityKicks {
-  std::vector<float> dvx, dvy, dvz;
+  std::vector<std::int32_t> dvx, dvy, dvz;
   double scale = 1.0;
   double mean_x = 0.0, mean_y = 0.0, mean_z = 0.0;
 };

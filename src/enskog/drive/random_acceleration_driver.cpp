@@ -24,25 +24,39 @@ inline float symmetric24(std::uint32_t bits) {
 
 struct KickSums {
   Vec3 sum;       // of the kicks
-  double square;  // of their squared lengths, in double from the floats stored
+  double square;  // of their squared lengths
 };
 
-// dv = R u, in units of the kick a dt, from three words per particle, and their sums:
-// R from r_bits; u by Archimedes' theorem, its z uniform in [-1, 1) (z_bits) and its
+// A kick's component in [-1, 1] as a fixed-point integer, in units of 2^-23: R is one
+// already (symmetric24), the product's rounding is below that of its float factors.
+inline constexpr float fixed_unit = 0x1.0p23F;
+inline std::int32_t to_fixed(float x) { return static_cast<std::int32_t>(std::nearbyint(x * fixed_unit)); }
+
+// Particles per block: the block's integer sums of |dv| <= 2^23 stay within 2^30, exact.
+inline constexpr std::size_t kick_block = 128;
+
+struct KickBlockSums {
+  std::int32_t x = 0, y = 0, z = 0;
+  float square = 0.0F;  // to about 1e-6 of itself: it only tunes the amplitude
+};
+
+// dv = R u, in units of the kick a dt 2^-23, from three words per particle, and their
+// sums: R from r_bits; u by Archimedes' theorem, its z uniform in [-1, 1) (z_bits) and its
 // azimuth uniform (phi_bits: the top two bits a quarter turn, the next 24 an angle t in
 // [-pi/4, pi/4), whose sine and cosine a polynomial gives). Single precision (24 bits of
 // each draw) does the work of eight particles per AVX2 instruction; a step's kicks are
 // random numbers, and 24 bits resolve their law as finely as any run samples it. No
-// draw is rejected, so the loop has no branch and vectorises (omp simd: the sums may be
+// draw is rejected, so the loop has no branch and vectorises (omp simd: the sums are
 // taken in vector lanes).
-[[gnu::noinline]] KickSums kicks_from_bits(std::size_t n, const std::uint32_t* __restrict r_bits,
-                                           const std::uint32_t* __restrict z_bits,
-                                           const std::uint32_t* __restrict phi_bits, float* __restrict dvx,
-                                           float* __restrict dvy, float* __restrict dvz) {
+inline KickBlockSums kick_block_from_bits(std::size_t begin, std::size_t end, const std::uint32_t* __restrict r_bits,
+                                          const std::uint32_t* __restrict z_bits,
+                                          const std::uint32_t* __restrict phi_bits, std::int32_t* __restrict dvx,
+                                          std::int32_t* __restrict dvy, std::int32_t* __restrict dvz) {
   constexpr float angle_unit = 0x1.0p-23F * std::numbers::pi_v<float> / 4.0F;
-  double sx = 0.0, sy = 0.0, sz = 0.0, sq = 0.0;
+  std::int32_t sx = 0, sy = 0, sz = 0;
+  float sq = 0.0F;
 #pragma omp simd reduction(+ : sx, sy, sz, sq)
-  for (std::size_t i = 0; i < n; ++i) {
+  for (std::size_t i = begin; i < end; ++i) {
     const float r = symmetric24(r_bits[i]);
     const float uz = symmetric24(z_bits[i]);
     const std::uint32_t w = phi_bits[i];
@@ -53,17 +67,34 @@ struct KickSums {
     const float ux = odd ? -t.sin : t.cos;
     const float uy = odd ? t.cos : t.sin;
     const float rho = std::sqrt(1.0F - uz * uz) * r * flip;
-    const float x = rho * ux, y = rho * uy, z = uz * r;
+    const float fx = rho * ux, fy = rho * uy, fz = uz * r;
+    const std::int32_t x = to_fixed(fx), y = to_fixed(fy), z = to_fixed(fz);
     dvx[i] = x;
     dvy[i] = y;
     dvz[i] = z;
-    // The momentum sums are exact enough only in double: their mean is removed.
-    sx += static_cast<double>(x);
-    sy += static_cast<double>(y);
-    sz += static_cast<double>(z);
-    sq += static_cast<double>(x) * x + static_cast<double>(y) * y + static_cast<double>(z) * z;
+    sx += x;
+    sy += y;
+    sz += z;
+    sq += fx * fx + fy * fy + fz * fz;
   }
-  return {{sx, sy, sz}, sq};
+  return {sx, sy, sz, sq};
+}
+
+// The kicks of all n particles, in units of 2^-23 (their sums too).
+[[gnu::noinline]] KickSums kicks_from_bits(std::size_t n, const std::uint32_t* r_bits, const std::uint32_t* z_bits,
+                                           const std::uint32_t* phi_bits, std::int32_t* dvx, std::int32_t* dvy,
+                                           std::int32_t* dvz) {
+  std::int64_t sx = 0, sy = 0, sz = 0;
+  double sq = 0.0;
+  for (std::size_t begin = 0; begin < n; begin += kick_block) {
+    const KickBlockSums s =
+        kick_block_from_bits(begin, std::min(n, begin + kick_block), r_bits, z_bits, phi_bits, dvx, dvy, dvz);
+    sx += s.x;
+    sy += s.y;
+    sz += s.z;
+    sq += s.square;
+  }
+  return {{static_cast<double>(sx), static_cast<double>(sy), static_cast<double>(sz)}, sq * fixed_unit * fixed_unit};
 }
 
 }  // namespace
@@ -84,15 +115,16 @@ void RandomAccelerationDriver::draw_kicks(const System& system, double dt, doubl
   const KickSums sums = kicks_from_bits(n, bits, bits + stride, bits + 2 * stride, kicks_.dvx.data(), kicks_.dvy.data(),
                                         kicks_.dvz.data());
   const double kick = amplitude_ * dt;
-  kicks_.scale = kick;
+  kicks_.scale = kick / static_cast<double>(fixed_unit);
   // The kicks add no momentum: whoever adds them subtracts their mean.
-  const Vec3 mean = sums.sum * (kick / static_cast<double>(n));
+  const Vec3 mean = sums.sum * (kicks_.scale / static_cast<double>(n));
   kicks_.mean_x = mean.x;
   kicks_.mean_y = mean.y;
   kicks_.mean_z = mean.z;
   // sum |dv - mean|^2 = sum |dv|^2 - n |mean|^2
   if (tuning_)
-    window_input_ += 0.5 * system.mass * (kick * kick * sums.square - static_cast<double>(n) * dot(mean, mean));
+    window_input_ +=
+        0.5 * system.mass * (kicks_.scale * kicks_.scale * sums.square - static_cast<double>(n) * dot(mean, mean));
 }
 
 const VelocityKicks* RandomAccelerationDriver::velocity_kicks(const System& system, double dt, double kinetic_energy) {

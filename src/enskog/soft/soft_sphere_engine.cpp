@@ -27,9 +27,9 @@ struct ForceArrays {
 
 // A driver's kicks scale dv - mean (VelocityKicks).
 struct KickArrays {
-  const float* __restrict dvx;
-  const float* __restrict dvy;
-  const float* __restrict dvz;
+  const std::int32_t* __restrict dvx;
+  const std::int32_t* __restrict dvy;
+  const std::int32_t* __restrict dvz;
   double scale, mean_x, mean_y, mean_z;
 };
 
@@ -54,9 +54,9 @@ template <bool Kicked>
   const double* __restrict fx = f.fx;
   const double* __restrict fy = f.fy;
   const double* __restrict fz = f.fz;
-  const float* __restrict dvx = kick.dvx;
-  const float* __restrict dvy = kick.dvy;
-  const float* __restrict dvz = kick.dvz;
+  const std::int32_t* __restrict dvx = kick.dvx;
+  const std::int32_t* __restrict dvy = kick.dvy;
+  const std::int32_t* __restrict dvz = kick.dvz;
   double moved2 = 0.0;
   double dot = 0.0;
 #pragma omp simd reduction(max : moved2) reduction(+ : dot)
