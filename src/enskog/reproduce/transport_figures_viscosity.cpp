@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "enskog/analysis/linear_fit.hpp"
+#include "enskog/reproduce/closure_grade.hpp"
 #include "enskog/reproduce/plot.hpp"
 #include "enskog/reproduce/transport_evidence.hpp"
 #include "enskog/reproduce/transport_figures.hpp"
@@ -374,19 +375,10 @@ FigureReport transport_closure(const TransportContext& c, nlohmann::json& closur
     coefficients += fmt::format("c{} = {:.4g} ± {:.2g}; ", j, fit.coefficients[j], fit.standard_errors[j]);
   }
   // The form's misfit as a user meets it: the closure against each point, relative.
-  double sum2 = 0.0, worst = 0.0;
-  std::size_t worst_at = 0;
-  for (std::size_t i = 0; i < y.size(); ++i) {
-    const double rel = std::abs(fit.residuals[i] / y[i]);
-    sum2 += rel * rel;
-    if (rel > worst) {
-      worst = rel;
-      worst_at = i;
-    }
-  }
-  const double rms = std::sqrt(sum2 / static_cast<double>(y.size()));
-  entry["misfit"] = {
-      {"rms_relative", rms}, {"max_relative", worst}, {"max_at", {{"phi", phis[worst_at]}, {"e", es[worst_at]}}}};
+  const RelativeMisfit misfit = relative_misfit(fit.residuals, y);
+  entry["misfit"] = {{"rms_relative", misfit.rms},
+                     {"max_relative", misfit.worst},
+                     {"max_at", {{"phi", phis[misfit.worst_at]}, {"e", es[misfit.worst_at]}}}};
   closure["viscosity"] = entry;
   // Pooled over replicas the form misfits beyond the errors of many runs, though within
   // those of one quick run (docs/transport.md). A closure within 2 % rms of its points is
@@ -396,11 +388,10 @@ FigureReport transport_closure(const TransportContext& c, nlohmann::json& closur
        "(chi^2/dof at most 2; partly: within 2 % rms)",
        fmt::format("{} points: {}chi^2/dof = {:.3g}; misfit {:.2f} % rms, at most {:.2f} % (phi = {}, e = {}); "
                    "f(0.3, 1) = {:.4f}, f(0.3, 0.8) = {:.4f}",
-                   y.size(), coefficients, fit.reduced_chi_squared, 100.0 * rms, 100.0 * worst, phis[worst_at],
-                   es[worst_at], closure_value(fit.coefficients, 0.3, 1.0), closure_value(fit.coefficients, 0.3, 0.8)),
-       fit.reduced_chi_squared <= 2.0 ? Verdict::reproduced
-       : rms <= 0.02                  ? Verdict::partly
-                                      : Verdict::not_reproduced});
+                   y.size(), coefficients, fit.reduced_chi_squared, 100.0 * misfit.rms, 100.0 * misfit.worst,
+                   phis[misfit.worst_at], es[misfit.worst_at], closure_value(fit.coefficients, 0.3, 1.0),
+                   closure_value(fit.coefficients, 0.3, 0.8)),
+       closure_verdict(fit.reduced_chi_squared, misfit.rms)});
   return r;
 }
 
