@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "enskog/app/run_simulation.hpp"
+#include "enskog/app/thread_count.hpp"
 #include "enskog/measure/bond_order_observer.hpp"
 #include "enskog/measure/cohesive_rdf_observer.hpp"
 #include "enskog/measure/pressure_tensor_observer.hpp"
@@ -30,8 +31,9 @@ RunObservers make_run_observers(const RunConfig& config, const System& system, c
       std::make_unique<VelocityHistogramObserver>(m.histogram_times, static_cast<int>(m.histogram_bins), system.mass));
   if (m.rdf_every > 0) {
     const double rdf_max = m.rdf_max > 0.0 ? m.rdf_max : std::min(3.0 * system.diameter, 0.5 * system.box.length());
+    const int threads = config.hard() ? 1 : soft_threads_to_use(config.run.threads, system.size());
     observers.all.push_back(
-        std::make_unique<RdfObserver>(rdf_max, static_cast<int>(m.rdf_bins), static_cast<int>(m.rdf_every)));
+        std::make_unique<RdfObserver>(rdf_max, static_cast<int>(m.rdf_bins), static_cast<int>(m.rdf_every), threads));
   }
   if (m.snapshot_interval > 0.0 || m.snapshot_final) {
     SnapshotSettings snapshots;

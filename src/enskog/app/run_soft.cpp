@@ -11,6 +11,7 @@
 #include "enskog/app/model_registry.hpp"
 #include "enskog/app/progress.hpp"
 #include "enskog/app/run_checkpoint.hpp"
+#include "enskog/app/thread_count.hpp"
 #include "enskog/core/error.hpp"
 #include "enskog/drive/registry.hpp"
 #include "enskog/soft/soft_sphere_engine.hpp"
@@ -18,13 +19,6 @@
 namespace enskog {
 
 namespace {
-
-// Below about 8000 particles per thread the threads' start-up and barriers cost more
-// than they save (measured at N = 500: 2 threads run at a quarter of 1 thread's speed).
-int threads_to_use(std::int64_t requested, std::size_t particles) {
-  const auto useful = static_cast<std::int64_t>(std::max<std::size_t>(1, particles / 8000));
-  return static_cast<int>(std::min(requested, useful));
-}
 
 // A granular temperature this many times the target means energy is being created: the
 // time step too large for the spring (the integrator gains energy in each contact) or a
@@ -81,7 +75,7 @@ void run_soft_model(RunContext& ctx) {
   SoftEngineSettings engine_settings;
   engine_settings.dt = config.run.dt;
   engine_settings.skin = config.run.skin;
-  engine_settings.threads = threads_to_use(config.run.threads, system.size());
+  engine_settings.threads = soft_threads_to_use(config.run.threads, system.size());
   engine_settings.max_overlap = config.run.max_overlap * system.diameter;
   // The engine's constructor builds the list (reordering the store and folding a sheared
   // box's offset) and computes forces; a resumed run then puts back the checkpoint's

@@ -10,6 +10,7 @@
 #include <numbers>
 
 #include "enskog/core/error.hpp"
+#include "enskog/core/parallel.hpp"
 #include "enskog/neighbor/cell_list.hpp"
 #include "enskog/neighbor/naive_search.hpp"
 
@@ -20,8 +21,11 @@
 
 namespace enskog {
 
-RdfObserver::RdfObserver(double r_max, int bins, int every)
-    : r_max_(r_max), every_(every < 1 ? 1 : every), counts_(static_cast<std::size_t>(bins), 0.0) {}
+RdfObserver::RdfObserver(double r_max, int bins, int every, int threads)
+    : r_max_(r_max),
+      every_(every < 1 ? 1 : every),
+      threads_(threads < 1 ? 1 : threads),
+      counts_(static_cast<std::size_t>(bins), 0.0) {}
 
 void RdfObserver::observe(const Sample& sample) {
   if (!sample.measuring || (seen_++ % static_cast<std::uint64_t>(every_)) != 0) return;
@@ -196,30 +200,35 @@ void RdfObserver::count_pairs_by_cells(const System& wrapped) {
   std::size_t most = 0;
   for (std::size_t c = 0; c + 1 < start.size(); ++c) most = std::max<std::size_t>(most, start[c + 1] - start[c]);
   const std::size_t longest_row = 14 * most;
-  PairBinner binner(r_max_, counts_.size(), longest_row);
-  std::vector<double> r2(longest_row);
   const int nc = cells.cells_per_side();
   const double length = wrapped.box.length();
-  for (int cz = 0; cz < nc; ++cz) {
-    for (int cy = 0; cy < nc; ++cy) {
-      for (int cx = 0; cx < nc; ++cx) {
-        const std::size_t home = cells.cell_index(cx, cy, cz);
-        for (std::size_t a = start[home]; a < start[home + 1]; ++a) {
-          std::size_t m = start[home + 1] - a - 1;
-          offset_distances(xs[a], ys[a], zs[a], &xs[a + 1], &ys[a + 1], &zs[a + 1], m, {}, r2.data());
-          cells.for_each_half_stencil_cell(cx, cy, cz, [&](std::size_t other, int sx, int sy, int sz) {
-            // r_j's image is r_j - s L.
-            const Vec3 offset{-sx * length, -sy * length, -sz * length};
-            const std::size_t b0 = start[other], b1 = start[other + 1];
-            offset_distances(xs[a], ys[a], zs[a], &xs[b0], &ys[b0], &zs[b0], b1 - b0, offset, r2.data() + m);
-            m += b1 - b0;
-          });
-          binner.add(r2.data(), m);
+  // Slabs of cells in z per thread, each counting into its own integer rows; the rows are
+  // added in slab order, and integer counts add exactly: the same g for any thread count.
+  std::vector<PairBinner> binners(static_cast<std::size_t>(threads_), PairBinner(r_max_, counts_.size(), longest_row));
+  for_each_chunk(static_cast<std::size_t>(nc), threads_, [&](std::size_t z_begin, std::size_t z_end, int k) {
+    PairBinner& binner = binners[static_cast<std::size_t>(k)];
+    std::vector<double> r2(longest_row);
+    for (auto cz = static_cast<int>(z_begin); cz < static_cast<int>(z_end); ++cz) {
+      for (int cy = 0; cy < nc; ++cy) {
+        for (int cx = 0; cx < nc; ++cx) {
+          const std::size_t home = cells.cell_index(cx, cy, cz);
+          for (std::size_t a = start[home]; a < start[home + 1]; ++a) {
+            std::size_t m = start[home + 1] - a - 1;
+            offset_distances(xs[a], ys[a], zs[a], &xs[a + 1], &ys[a + 1], &zs[a + 1], m, {}, r2.data());
+            cells.for_each_half_stencil_cell(cx, cy, cz, [&](std::size_t other, int sx, int sy, int sz) {
+              // r_j's image is r_j - s L.
+              const Vec3 offset{-sx * length, -sy * length, -sz * length};
+              const std::size_t b0 = start[other], b1 = start[other + 1];
+              offset_distances(xs[a], ys[a], zs[a], &xs[b0], &ys[b0], &zs[b0], b1 - b0, offset, r2.data() + m);
+              m += b1 - b0;
+            });
+            binner.add(r2.data(), m);
+          }
         }
       }
     }
-  }
-  binner.add_to(counts_);
+  });
+  for (const PairBinner& binner : binners) binner.add_to(counts_);
 }
 
 void RdfObserver::save_state(CheckpointWriter& out) {

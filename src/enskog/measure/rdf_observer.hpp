@@ -12,7 +12,9 @@ namespace enskog {
 
 class RdfObserver final : public Observer {
  public:
-  RdfObserver(double r_max, int bins, int every);
+  // threads: how many share the cell path's pair search (the all-pairs path, used for
+  // small boxes, takes one).
+  RdfObserver(double r_max, int bins, int every, int threads = 1);
   void observe(const Sample& sample) override;
   void finish(const std::filesystem::path& dir, nlohmann::json& summary) override;
   void save_state(CheckpointWriter& out) override;
@@ -28,6 +30,7 @@ class RdfObserver final : public Observer {
 
   double r_max_;
   int every_;
+  int threads_;
   std::uint64_t seen_ = 0;
   std::uint64_t taken_ = 0;
   double density_ = 0.0;
