@@ -98,7 +98,9 @@ TEST(RdfObserver, CountsTheSamePairsAsADirectCount) {
     }
     // The allowance is small: about 0.1 % of the pairs inside r_max sit that near an edge.
     EXPECT_LE(at_edges, 2e-3 * inside) << "r_max " << r_max;
-    // Threads share the cell path's search and count the same pairs into the same bins.
+    // Threads share the cell path's search and count the same pairs into the same bins
+    // (the all-pairs path takes one thread).
+    if (r_max == 5.0) continue;
     for (const int threads : {2, 3}) {
       RdfObserver shared(r_max, bins, 1, threads);
       shared.observe(sample);

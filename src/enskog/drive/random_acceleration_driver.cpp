@@ -27,8 +27,8 @@ struct KickSums {
   double square;  // of their squared lengths
 };
 
-// A kick's component in [-1, 1] as a fixed-point integer, in units of 2^-23: R is one
-// already (symmetric24), the product's rounding is below that of its float factors.
+// A kick's component in [-1, 1] as a fixed-point integer, in units of 2^-23, the grid R
+// is drawn on (symmetric24): rounded to the nearest, it moves by at most 2^-24.
 inline constexpr float fixed_unit = 0x1.0p23F;
 inline std::int32_t to_fixed(float x) { return static_cast<std::int32_t>(std::nearbyint(x * fixed_unit)); }
 
