@@ -67,8 +67,15 @@ class PairBinner {
       inside[count] = r2[j];
       count += static_cast<std::size_t>(r2[j] < r_max2_);
     }
+    add_packed(inside, count);
+  }
+  // Bins count squared distances already inside r_max (room for them in the binner), in
+  // the precision they come in.
+  template <class Real>
+  void add_packed(const Real* __restrict r2, std::size_t count) {
+    const auto inv_width = static_cast<Real>(inv_width_);
     std::int32_t* __restrict b = bin_.data();
-    for (std::size_t c = 0; c < count; ++c) b[c] = static_cast<std::int32_t>(std::sqrt(inside[c]) * inv_width_);
+    for (std::size_t c = 0; c < count; ++c) b[c] = static_cast<std::int32_t>(std::sqrt(r2[c]) * inv_width);
     // r < r_max puts the bin below bins but for rounding at the edge: the extra bin.
     for (std::size_t c = 0; c < count; ++c) ++row_[static_cast<std::size_t>(b[c])];
   }
@@ -156,18 +163,15 @@ void RdfObserver::count_all_pairs(const System& wrapped) {
     z[i] = static_cast<float>(p.z[i]);
   }
   std::vector<float> r2(n + 8);
-  std::vector<std::int32_t> bin(n + 8);
-  std::vector<std::uint32_t> row(bins + 1, 0);  // + 1: r < r_max may round up to `bins`
+  PairBinner binner(r_max_, bins, n + 8);
   const auto length = static_cast<float>(wrapped.box.length());
   const auto r_max2 = static_cast<float>(r_max_ * r_max_);
-  const auto inv_width = static_cast<float>(static_cast<double>(bins) / r_max_);
   for (std::size_t i = 0; i + 1 < n; ++i) {
     const std::size_t count =
         pairs_within(x[i], y[i], z[i], &x[i + 1], &y[i + 1], &z[i + 1], n - i - 1, length, r_max2, r2.data());
-    for (std::size_t c = 0; c < count; ++c) bin[c] = static_cast<std::int32_t>(std::sqrt(r2[c]) * inv_width);
-    for (std::size_t c = 0; c < count; ++c) ++row[static_cast<std::size_t>(bin[c])];
+    binner.add_packed(r2.data(), count);
   }
-  for (std::size_t k = 0; k < bins; ++k) counts_[k] += 2.0 * row[k];
+  binner.add_to(counts_);
 }
 #else
 void RdfObserver::count_all_pairs(const System& wrapped) {
