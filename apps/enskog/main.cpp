@@ -6,6 +6,7 @@
 
 #include "commands.hpp"
 #include "enskog/core/error.hpp"
+#include "enskog/core/vector_kernels.hpp"
 #include "enskog/core/version.hpp"
 
 int main(int argc, char** argv) {
@@ -36,6 +37,7 @@ int main(int argc, char** argv) {
     return app.exit(e);
   }
   try {
+    enskog::vector_kernels();  // ENSKOG_SIMD is read, and refused if bad, before any work
     for (const auto& action : actions) {
       if (const int status = action(); status >= 0) return status;
     }

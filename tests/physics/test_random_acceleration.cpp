@@ -11,8 +11,10 @@
 // by random acceleration (phi >= 0.45), four of its standard errors, and within 2.5 %
 // at phi = 0.3; each run within 5 %. Four seeds were too few: a change in the last bits
 // of the kicks moved their mean at 0.45 from 1.005 to 0.988. A run's amplitude moves
-// while measuring by 1.7 % (sd over these seeds) at phi = 0.3, 0.7 % and 0.4 % at 0.45
-// and 0.54: the bounds are four of those and more.
+// while measuring by 1.7 % (sd over sixteen seeds) at phi = 0.3, by 1.0 % and 1.2 % at
+// 0.45 (192 runs with these settings of 1026131 and of the build with the AVX-512
+// kernels, whose last bits differ; their mean T 0.9978 and 0.9991 +- 0.0007) and 0.5 %
+// at 0.54 (48 runs of each): the bounds are four of those and more.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -70,7 +72,7 @@ TEST_P(TunedRandomAcceleration, MeanTemperatureOverSeedsOnTheTarget) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Phi, TunedRandomAcceleration,
-                         ::testing::Values(TargetCase{0.3, 0.025, 0.07}, TargetCase{0.45, 0.01, 0.03},
+                         ::testing::Values(TargetCase{0.3, 0.025, 0.07}, TargetCase{0.45, 0.01, 0.05},
                                            TargetCase{0.54, 0.01, 0.03}));
 
 TEST(RandomAcceleration, KicksAddNoMomentum) {

@@ -13,6 +13,7 @@
 #include "enskog/app/run_checkpoint.hpp"
 #include "enskog/app/thread_count.hpp"
 #include "enskog/core/error.hpp"
+#include "enskog/core/vector_kernels.hpp"
 #include "enskog/drive/registry.hpp"
 #include "enskog/soft/soft_sphere_engine.hpp"
 
@@ -180,6 +181,7 @@ void run_soft_model(RunContext& ctx) {
       {"measured_steps", config.run.steps},
       {"threads", config.run.threads},
       {"threads_used", engine_settings.threads},
+      {"vector_kernels", name(vector_kernels())},
       {"particle_steps_per_second",
        wall > 0.0 ? static_cast<double>(config.run.steps) * static_cast<double>(system.size()) / wall : 0.0},
   };

@@ -3,6 +3,7 @@
 #include <sstream>
 
 #include "enskog/core/error.hpp"
+#include "enskog/core/vector_kernels.hpp"
 
 namespace enskog {
 
@@ -21,8 +22,9 @@ namespace {
 inline std::uint32_t rotl(std::uint32_t x, int k) { return (x << k) | (x >> (32 - k)); }
 }  // namespace
 
-void fill_random_bits(XoshiroLanes& lanes, std::uint32_t* __restrict out, std::size_t count) {
-  if (count % xoshiro_lane_count != 0) throw Error("fill_random_bits: the count must be a multiple of the lanes");
+namespace {
+
+[[gnu::always_inline]] inline void fill_lanes(XoshiroLanes& lanes, std::uint32_t* __restrict out, std::size_t count) {
   XoshiroLanes local = lanes;  // in registers, not written back after every draw
   auto& [s0, s1, s2, s3] = local.s;
   for (std::size_t b = 0; b < count; b += xoshiro_lane_count) {
@@ -38,6 +40,25 @@ void fill_random_bits(XoshiroLanes& lanes, std::uint32_t* __restrict out, std::s
     }
   }
   lanes = local;
+}
+
+void fill_baseline(XoshiroLanes& lanes, std::uint32_t* out, std::size_t count) { fill_lanes(lanes, out, count); }
+
+#if ENSKOG_AVX512_KERNELS
+// All sixteen lanes in one register per state word.
+ENSKOG_AVX512_KERNEL void fill_avx512(XoshiroLanes& lanes, std::uint32_t* out, std::size_t count) {
+  fill_lanes(lanes, out, count);
+}
+#endif
+
+}  // namespace
+
+void fill_random_bits(XoshiroLanes& lanes, std::uint32_t* out, std::size_t count) {
+  if (count % xoshiro_lane_count != 0) throw Error("fill_random_bits: the count must be a multiple of the lanes");
+#if ENSKOG_AVX512_KERNELS
+  if (use_avx512_kernels()) return fill_avx512(lanes, out, count);
+#endif
+  fill_baseline(lanes, out, count);
 }
 
 std::string xoshiro_lanes_state(const XoshiroLanes& lanes) {

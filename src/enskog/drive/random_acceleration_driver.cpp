@@ -6,6 +6,7 @@
 #include <numbers>
 
 #include "enskog/core/quarter_sincos.hpp"
+#include "enskog/core/vector_kernels.hpp"
 
 namespace enskog {
 
@@ -32,32 +33,36 @@ struct KickSums {
 inline constexpr float fixed_unit = 0x1.0p23F;
 inline std::int32_t to_fixed(float x) { return static_cast<std::int32_t>(std::nearbyint(x * fixed_unit)); }
 
-// Particles per block: the block's integer sums of |dv| <= 2^23 stay within 2^30, exact.
+// Particles per block: the block's integer sums of |dv| <= 2^23 stay within 2^30, and
+// those of R^2 <= 2^46 within 2^53, exact.
 inline constexpr std::size_t kick_block = 128;
 
 struct KickBlockSums {
   std::int32_t x = 0, y = 0, z = 0;
-  float square = 0.0F;  // to about 1e-6 of itself: it only tunes the amplitude
+  double square = 0.0;  // of R^2 in units of 2^-46: integers, 128 of at most 2^46, exact in any order
 };
 
 // dv = R u, in units of the kick a dt 2^-23, from three words per particle, and their
-// sums: R from r_bits; u by Archimedes' theorem, its z uniform in [-1, 1) (z_bits) and its
-// azimuth uniform (phi_bits: the top two bits a quarter turn, the next 24 an angle t in
+// sums (|dv|^2 summed as R^2: |u| = 1 to a float's rounding, and R^2 is an exact
+// integer in these units, so the sum is the same in any order and vector width): R from r_bits; u by Archimedes'
+// theorem, its z uniform in [-1, 1) (z_bits) and its azimuth uniform (phi_bits: the top two bits a quarter turn, the
+// next 24 an angle t in
 // [-pi/4, pi/4), whose sine and cosine a polynomial gives). Single precision (24 bits of
-// each draw) does the work of eight particles per AVX2 instruction; a step's kicks are
+// each draw) does the work of eight particles per AVX2 instruction, sixteen per AVX-512 one; a step's kicks are
 // random numbers, and 24 bits resolve their law as finely as any run samples it. No
 // draw is rejected, so the loop has no branch and vectorises (omp simd: the sums are
 // taken in vector lanes).
-inline KickBlockSums kick_block_from_bits(std::size_t begin, std::size_t end, const std::uint32_t* __restrict r_bits,
-                                          const std::uint32_t* __restrict z_bits,
-                                          const std::uint32_t* __restrict phi_bits, std::int32_t* __restrict dvx,
-                                          std::int32_t* __restrict dvy, std::int32_t* __restrict dvz) {
+[[gnu::always_inline]] inline KickBlockSums kick_block_from_bits(
+    std::size_t begin, std::size_t end, const std::uint32_t* __restrict r_bits, const std::uint32_t* __restrict z_bits,
+    const std::uint32_t* __restrict phi_bits, std::int32_t* __restrict dvx, std::int32_t* __restrict dvy,
+    std::int32_t* __restrict dvz) {
   constexpr float angle_unit = 0x1.0p-23F * std::numbers::pi_v<float> / 4.0F;
   std::int32_t sx = 0, sy = 0, sz = 0;
-  float sq = 0.0F;
+  double sq = 0.0;
 #pragma omp simd reduction(+ : sx, sy, sz, sq)
   for (std::size_t i = begin; i < end; ++i) {
-    const float r = symmetric24(r_bits[i]);
+    const std::int32_t r24 = static_cast<std::int32_t>(r_bits[i]) >> 8;
+    const float r = static_cast<float>(r24) * 0x1.0p-23F;
     const float uz = symmetric24(z_bits[i]);
     const std::uint32_t w = phi_bits[i];
     const SinCosF t = quarter_sincos(static_cast<float>(static_cast<std::int32_t>(w << 2U) >> 8) * angle_unit);
@@ -75,15 +80,15 @@ inline KickBlockSums kick_block_from_bits(std::size_t begin, std::size_t end, co
     sx += x;
     sy += y;
     sz += z;
-    sq += fx * fx + fy * fy + fz * fz;
+    sq += static_cast<double>(r24) * static_cast<double>(r24);
   }
   return {sx, sy, sz, sq};
 }
 
 // The kicks of all n particles, in units of 2^-23 (their sums too).
-[[gnu::noinline]] KickSums kicks_from_bits(std::size_t n, const std::uint32_t* r_bits, const std::uint32_t* z_bits,
-                                           const std::uint32_t* phi_bits, std::int32_t* dvx, std::int32_t* dvy,
-                                           std::int32_t* dvz) {
+[[gnu::always_inline]] inline KickSums kicks_from_bits(std::size_t n, const std::uint32_t* r_bits,
+                                                       const std::uint32_t* z_bits, const std::uint32_t* phi_bits,
+                                                       std::int32_t* dvx, std::int32_t* dvy, std::int32_t* dvz) {
   std::int64_t sx = 0, sy = 0, sz = 0;
   double sq = 0.0;
   for (std::size_t begin = 0; begin < n; begin += kick_block) {
@@ -94,7 +99,30 @@ inline KickBlockSums kick_block_from_bits(std::size_t begin, std::size_t end, co
     sz += s.z;
     sq += s.square;
   }
-  return {{static_cast<double>(sx), static_cast<double>(sy), static_cast<double>(sz)}, sq * fixed_unit * fixed_unit};
+  return {{static_cast<double>(sx), static_cast<double>(sy), static_cast<double>(sz)}, sq};
+}
+
+[[gnu::noinline]] KickSums kicks_baseline(std::size_t n, const std::uint32_t* r_bits, const std::uint32_t* z_bits,
+                                          const std::uint32_t* phi_bits, std::int32_t* dvx, std::int32_t* dvy,
+                                          std::int32_t* dvz) {
+  return kicks_from_bits(n, r_bits, z_bits, phi_bits, dvx, dvy, dvz);
+}
+
+#if ENSKOG_AVX512_KERNELS
+// Sixteen particles per instruction (vector_kernels.hpp).
+[[gnu::noinline]] ENSKOG_AVX512_KERNEL KickSums kicks_avx512(std::size_t n, const std::uint32_t* r_bits,
+                                                             const std::uint32_t* z_bits, const std::uint32_t* phi_bits,
+                                                             std::int32_t* dvx, std::int32_t* dvy, std::int32_t* dvz) {
+  return kicks_from_bits(n, r_bits, z_bits, phi_bits, dvx, dvy, dvz);
+}
+#endif
+
+KickSums draw_kicks_from_bits(std::size_t n, const std::uint32_t* r_bits, const std::uint32_t* z_bits,
+                              const std::uint32_t* phi_bits, std::int32_t* dvx, std::int32_t* dvy, std::int32_t* dvz) {
+#if ENSKOG_AVX512_KERNELS
+  if (use_avx512_kernels()) return kicks_avx512(n, r_bits, z_bits, phi_bits, dvx, dvy, dvz);
+#endif
+  return kicks_baseline(n, r_bits, z_bits, phi_bits, dvx, dvy, dvz);
 }
 
 }  // namespace
@@ -112,8 +140,8 @@ void RandomAccelerationDriver::draw_kicks(const System& system, double dt, doubl
   }
   fill_random_bits(rng_, bits_.data(), bits_.size());
   const std::uint32_t* bits = bits_.data();
-  const KickSums sums = kicks_from_bits(n, bits, bits + stride, bits + 2 * stride, kicks_.dvx.data(), kicks_.dvy.data(),
-                                        kicks_.dvz.data());
+  const KickSums sums = draw_kicks_from_bits(n, bits, bits + stride, bits + 2 * stride, kicks_.dvx.data(),
+                                             kicks_.dvy.data(), kicks_.dvz.data());
   const double kick = amplitude_ * dt;
   kicks_.scale = kick / static_cast<double>(fixed_unit);
   // The kicks add no momentum: whoever adds them subtracts their mean.

@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "enskog/core/parallel.hpp"
+#include "enskog/core/vector_kernels.hpp"
 
 namespace enskog {
 
@@ -37,17 +38,24 @@ KickArrays kick_arrays(const VelocityKicks& k) {
   return {k.dvx.data(), k.dvy.data(), k.dvz.data(), k.scale, k.mean_x, k.mean_y, k.mean_z};
 }
 
-// v = s (v + hp F) + scale dv - mean + h F;  x += dt v (a driver's kicks, only where Kicked).
+// Scalars of a drift: v = s (v + hp F) + kicks + h F, x += dt v.
+struct DriftStep {
+  double hp, scale, h, dt;
+};
+
+// v = s (v + hp F) + scale dv - mean + h F;  x += dt v (a driver's kicks, only where Kicked)
+// over [begin, end), whose length must be a multiple of drift_lanes in the vector loop.
 // Returns the largest squared distance of a particle from its position at the last list
-// build.
-// Where Kicked, *work gets the sum of v . (dv - mean) with v before the kicks (for the
-// driver's energy account).
-template <bool Kicked>
-[[gnu::noinline]] double kick_drift(std::size_t begin, std::size_t end, VelocityArrays v, ForceArrays f,
-                                    KickArrays kick, double* __restrict x, double* __restrict y, double* __restrict z,
-                                    const double* __restrict x0, const double* __restrict y0,
-                                    const double* __restrict z0, double hp, double scale, double h, double dt,
-                                    double* work) {
+// build. Where Kicked, *work gets the sum of v . (dv - mean) with v before the kicks (for
+// the driver's energy account), in drift_lanes partial sums added in a fixed order.
+inline constexpr std::size_t drift_lanes = 8;
+
+template <bool Kicked, bool Vector>
+[[gnu::always_inline]] inline double kick_drift_loop(std::size_t begin, std::size_t end, VelocityArrays v,
+                                                     ForceArrays f, KickArrays kick, double* __restrict x,
+                                                     double* __restrict y, double* __restrict z,
+                                                     const double* __restrict x0, const double* __restrict y0,
+                                                     const double* __restrict z0, DriftStep step, double& dot) {
   double* __restrict vx = v.vx;
   double* __restrict vy = v.vy;
   double* __restrict vz = v.vz;
@@ -57,31 +65,28 @@ template <bool Kicked>
   const std::int32_t* __restrict dvx = kick.dvx;
   const std::int32_t* __restrict dvy = kick.dvy;
   const std::int32_t* __restrict dvz = kick.dvz;
-  double moved2 = 0.0;
-  double dot = 0.0;
-#pragma omp simd reduction(max : moved2) reduction(+ : dot)
-  for (std::size_t i = begin; i < end; ++i) {
-    double vxi = (vx[i] + hp * fx[i]) * scale;
-    double vyi = (vy[i] + hp * fy[i]) * scale;
-    double vzi = (vz[i] + hp * fz[i]) * scale;
+  const auto body = [&](std::size_t i, double& moved2, double& sum) {
+    double vxi = (vx[i] + step.hp * fx[i]) * step.scale;
+    double vyi = (vy[i] + step.hp * fy[i]) * step.scale;
+    double vzi = (vz[i] + step.hp * fz[i]) * step.scale;
     if constexpr (Kicked) {
       const double kx = kick.scale * dvx[i] - kick.mean_x;
       const double ky = kick.scale * dvy[i] - kick.mean_y;
       const double kz = kick.scale * dvz[i] - kick.mean_z;
-      dot += vxi * kx + vyi * ky + vzi * kz;
+      sum += vxi * kx + vyi * ky + vzi * kz;
       vxi += kx;
       vyi += ky;
       vzi += kz;
     }
-    vxi += h * fx[i];
-    vyi += h * fy[i];
-    vzi += h * fz[i];
+    vxi += step.h * fx[i];
+    vyi += step.h * fy[i];
+    vzi += step.h * fz[i];
     vx[i] = vxi;
     vy[i] = vyi;
     vz[i] = vzi;
-    const double xi = x[i] + dt * vxi;
-    const double yi = y[i] + dt * vyi;
-    const double zi = z[i] + dt * vzi;
+    const double xi = x[i] + step.dt * vxi;
+    const double yi = y[i] + step.dt * vyi;
+    const double zi = z[i] + step.dt * vzi;
     x[i] = xi;
     y[i] = yi;
     z[i] = zi;
@@ -89,9 +94,61 @@ template <bool Kicked>
     const double dy = yi - y0[i];
     const double dz = zi - z0[i];
     moved2 = std::max(moved2, dx * dx + dy * dy + dz * dz);
+  };
+  double moved2 = 0.0;
+  double sum = 0.0;
+  if constexpr (Vector) {
+    // Eight lanes in every build: the sum of each lane, and their final tree, are the
+    // same at AVX2's width and AVX-512's.
+#pragma omp simd simdlen(8) reduction(max : moved2) reduction(+ : sum)
+    for (std::size_t i = begin; i < end; ++i) body(i, moved2, sum);
+  } else {
+    for (std::size_t i = begin; i < end; ++i) body(i, moved2, sum);
   }
-  if constexpr (Kicked) *work = dot;
+  dot += sum;
   return moved2;
+}
+
+// The drift of [begin, end): whole rounds of drift_lanes particles in the vector loop,
+// the rest in order after them.
+template <bool Kicked>
+[[gnu::always_inline]] inline double kick_drift_range(std::size_t begin, std::size_t end, VelocityArrays v,
+                                                      ForceArrays f, KickArrays kick, double* x, double* y, double* z,
+                                                      const double* x0, const double* y0, const double* z0,
+                                                      DriftStep step, double* work) {
+  const std::size_t split = begin + (end - begin) / drift_lanes * drift_lanes;
+  double dot = 0.0;
+  const double vector_moved2 = kick_drift_loop<Kicked, true>(begin, split, v, f, kick, x, y, z, x0, y0, z0, step, dot);
+  const double tail_moved2 = kick_drift_loop<Kicked, false>(split, end, v, f, kick, x, y, z, x0, y0, z0, step, dot);
+  if constexpr (Kicked) *work = dot;
+  return std::max(vector_moved2, tail_moved2);
+}
+
+template <bool Kicked>
+[[gnu::noinline]] double kick_drift_baseline(std::size_t begin, std::size_t end, VelocityArrays v, ForceArrays f,
+                                             KickArrays kick, double* x, double* y, double* z, const double* x0,
+                                             const double* y0, const double* z0, DriftStep step, double* work) {
+  return kick_drift_range<Kicked>(begin, end, v, f, kick, x, y, z, x0, y0, z0, step, work);
+}
+
+#if ENSKOG_AVX512_KERNELS
+template <bool Kicked>
+[[gnu::noinline]] ENSKOG_AVX512_KERNEL double kick_drift_avx512(std::size_t begin, std::size_t end, VelocityArrays v,
+                                                                ForceArrays f, KickArrays kick, double* x, double* y,
+                                                                double* z, const double* x0, const double* y0,
+                                                                const double* z0, DriftStep step, double* work) {
+  return kick_drift_range<Kicked>(begin, end, v, f, kick, x, y, z, x0, y0, z0, step, work);
+}
+#endif
+
+template <bool Kicked>
+double kick_drift(std::size_t begin, std::size_t end, VelocityArrays v, ForceArrays f, KickArrays kick, double* x,
+                  double* y, double* z, const double* x0, const double* y0, const double* z0, DriftStep step,
+                  double* work) {
+#if ENSKOG_AVX512_KERNELS
+  if (use_avx512_kernels()) return kick_drift_avx512<Kicked>(begin, end, v, f, kick, x, y, z, x0, y0, z0, step, work);
+#endif
+  return kick_drift_baseline<Kicked>(begin, end, v, f, kick, x, y, z, x0, y0, z0, step, work);
 }
 
 // v = s (v + h F) + scale dv - mean; returns the sum of v . (dv - mean) with v before the kicks.
@@ -136,6 +193,7 @@ SoftSphereEngine::SoftSphereEngine(System& system, const NormalContactLaw& law, 
       forces_(settings.threads),
       chunk_moved2_(static_cast<std::size_t>(std::max(settings.threads, 1)), 0.0),
       chunk_work_(chunk_moved2_.size(), 0.0) {
+  vector_kernels();  // ENSKOG_SIMD is read (and a bad value thrown) here, not inside a threaded loop
   neighbors_.build(system_);
   compute_forces(true);
 }
@@ -191,10 +249,11 @@ void SoftSphereEngine::half_kick_and_drift() {
   const bool kicked = pending_kicks_ != nullptr;
   const KickArrays kick = kicked ? kick_arrays(*pending_kicks_) : KickArrays{};  // not read unless kicked
   auto& work = chunk_work_;
+  const DriftStep step{hp, scale, h, dt};
   for_each_chunk(p.size(), settings_.threads, [&](std::size_t begin, std::size_t end, int k) {
     const auto c = static_cast<std::size_t>(k);
-    moved2[c] = kicked ? kick_drift<true>(begin, end, v, f, kick, x, y, z, x0, y0, z0, hp, scale, h, dt, &work[c])
-                       : kick_drift<false>(begin, end, v, f, kick, x, y, z, x0, y0, z0, hp, scale, h, dt, nullptr);
+    moved2[c] = kicked ? kick_drift<true>(begin, end, v, f, kick, x, y, z, x0, y0, z0, step, &work[c])
+                       : kick_drift<false>(begin, end, v, f, kick, x, y, z, x0, y0, z0, step, nullptr);
   });
   if (kicked) report_kick_work();
   pending_kicks_ = nullptr;

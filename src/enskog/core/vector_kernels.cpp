@@ -1,0 +1,73 @@
+#include "enskog/core/vector_kernels.hpp"
+
+#include <atomic>
+#include <cstdlib>
+
+#include "enskog/core/error.hpp"
+
+namespace enskog {
+
+namespace {
+
+// x86-64-v4's AVX-512 subsets, which ENSKOG_AVX512_KERNEL compiles for.
+bool cpu_has_avx512() {
+#if ENSKOG_AVX512_KERNELS
+  __builtin_cpu_init();
+  return __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512bw") &&
+         __builtin_cpu_supports("avx512dq") && __builtin_cpu_supports("avx512vl") && __builtin_cpu_supports("avx512cd");
+#else
+  return false;
+#endif
+}
+
+bool cpu_is_amd() {
+#if ENSKOG_AVX512_KERNELS
+  __builtin_cpu_init();
+  return __builtin_cpu_is("amd");
+#else
+  return false;
+#endif
+}
+
+constexpr int unset = -1;
+std::atomic<int> chosen{unset};
+
+}  // namespace
+
+bool avx512_kernels_available() {
+  static const bool available = cpu_has_avx512();
+  return available;
+}
+
+const char* name(VectorKernels kernels) { return kernels == VectorKernels::avx512 ? "avx512" : "baseline"; }
+
+VectorKernels vector_kernels_from(const std::string& setting) {
+  if (setting.empty() || setting == "auto") {
+    return avx512_kernels_available() && cpu_is_amd() ? VectorKernels::avx512 : VectorKernels::baseline;
+  }
+  if (setting == "baseline") return VectorKernels::baseline;
+  if (setting == "avx512") {
+    if (!avx512_kernels_available())
+      throw Error("ENSKOG_SIMD", "\"avx512\"", "this CPU or build has no AVX-512 kernels: use auto or baseline");
+    return VectorKernels::avx512;
+  }
+  throw Error("ENSKOG_SIMD", "\"" + setting + "\"", "must be auto, baseline or avx512");
+}
+
+VectorKernels vector_kernels() {
+  int k = chosen.load(std::memory_order_relaxed);
+  if (k == unset) {
+    const char* setting = std::getenv("ENSKOG_SIMD");
+    k = static_cast<int>(vector_kernels_from(setting != nullptr ? setting : ""));
+    chosen.store(k, std::memory_order_relaxed);
+  }
+  return static_cast<VectorKernels>(k);
+}
+
+void set_vector_kernels(VectorKernels kernels) {
+  if (kernels == VectorKernels::avx512 && !avx512_kernels_available())
+    throw Error("ENSKOG_SIMD", "\"avx512\"", "this CPU or build has no AVX-512 kernels: use auto or baseline");
+  chosen.store(static_cast<int>(kernels), std::memory_order_relaxed);
+}
+
+}  // namespace enskog
