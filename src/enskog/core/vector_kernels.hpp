@@ -1,4 +1,4 @@
-// Which build of the hot per-particle kernels runs: the build's own instruction set
+// Which build of some hot per-particle kernels runs: the build's own instruction set
 // (ENSKOG_ARCH, AVX2 by default) or AVX-512 at its full width of sixteen floats, chosen
 // once per process from the CPU. A kernel built both ways has one body, inlined into a
 // wrapper of each kind (ENSKOG_AVX512_KERNEL marks the AVX-512 one), and a dispatcher
@@ -21,7 +21,7 @@ enum class VectorKernels { baseline, avx512 };
 
 // What the environment variable ENSKOG_SIMD asks for: "auto" (or unset), "baseline" or
 // "avx512". auto takes AVX-512 on AMD CPUs that have it (measured on Zen 5: random
-// acceleration 10 % faster, rescaling 2 %), the baseline elsewhere: on Intel's server
+// acceleration 10-15 % faster), the baseline elsewhere: on Intel's server
 // CPUs 512-bit arithmetic can lower the core's clock for all that runs after it, which
 // is not measured yet; ENSKOG_SIMD=avx512 runs it there side by side. Throws Error for
 // another value, or for avx512 on a CPU or build without it.

@@ -146,7 +146,10 @@ double kick_drift(std::size_t begin, std::size_t end, VelocityArrays v, ForceArr
                   double* y, double* z, const double* x0, const double* y0, const double* z0, DriftStep step,
                   double* work) {
 #if ENSKOG_AVX512_KERNELS
-  if (use_avx512_kernels()) return kick_drift_avx512<Kicked>(begin, end, v, f, kick, x, y, z, x0, y0, z0, step, work);
+  // Not the plain drift: its 512-bit build, a pure stream through memory, made two threads
+  // at N = 32 000 12 % slower (AMD EPYC, Zen 5).
+  if (Kicked && use_avx512_kernels())
+    return kick_drift_avx512<Kicked>(begin, end, v, f, kick, x, y, z, x0, y0, z0, step, work);
 #endif
   return kick_drift_baseline<Kicked>(begin, end, v, f, kick, x, y, z, x0, y0, z0, step, work);
 }
