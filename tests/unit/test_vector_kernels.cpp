@@ -46,7 +46,8 @@ RunEnd tuned_run(VectorKernels kernels, int threads) {
 }
 
 TEST(VectorKernels, BothBuildsGiveTheSameBits) {
-  if (!avx512_kernels_available()) GTEST_SKIP() << "this CPU has no AVX-512: one build of the kernels runs";
+  if (!avx512_kernels_available())
+    GTEST_SKIP() << "no AVX-512 build of the kernels on this CPU or build: one build runs";
   const VectorKernels before = vector_kernels();
   for (const int threads : {1, 3}) {
     const RunEnd baseline = tuned_run(VectorKernels::baseline, threads);
@@ -89,12 +90,19 @@ TEST(VectorKernels, CommandLineReadsTheEnvironment) {
                           "run.steps=100 --out '" +
                           (dir / "run").string() + "'";
   std::string output;
+  const char* user_setting = std::getenv("ENSKOG_SIMD");
+  const bool had_setting = user_setting != nullptr;
+  const std::string before = had_setting ? user_setting : "";
   ASSERT_EQ(setenv("ENSKOG_SIMD", "sse9", 1), 0);
   const int refused = testing::run_enskog(run, &output);
   const bool wrote = std::filesystem::exists(dir / "run");
   ASSERT_EQ(setenv("ENSKOG_SIMD", "baseline", 1), 0);
   const int ran = testing::run_enskog(run);
-  unsetenv("ENSKOG_SIMD");
+  if (had_setting) {
+    setenv("ENSKOG_SIMD", before.c_str(), 1);
+  } else {
+    unsetenv("ENSKOG_SIMD");
+  }
   EXPECT_EQ(refused, 2);
   EXPECT_FALSE(wrote);
   EXPECT_NE(output.find("ENSKOG_SIMD"), std::string::npos) << output;

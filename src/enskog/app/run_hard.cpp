@@ -11,6 +11,7 @@
 #include "enskog/app/model_registry.hpp"
 #include "enskog/app/progress.hpp"
 #include "enskog/app/run_checkpoint.hpp"
+#include "enskog/core/vector_kernels.hpp"
 #include "enskog/drive/registry.hpp"
 #include "enskog/hard/hard_sphere_engine.hpp"
 #include "enskog/theory/collision_rate.hpp"
@@ -205,6 +206,7 @@ void run_hard_model(RunContext& ctx) {
       {"measured_collisions", measured},
       {"collisions_per_second", wall > 0.0 ? measured / wall : 0.0},
       {"threads_used", 1},
+      {"vector_kernels", name(vector_kernels())},
   };
 }
 

@@ -5,6 +5,10 @@
 
 #include "enskog/core/error.hpp"
 
+#if ENSKOG_AVX512_KERNELS
+#include <cpuid.h>
+#endif
+
 namespace enskog {
 
 namespace {
@@ -20,10 +24,16 @@ bool cpu_has_avx512() {
 #endif
 }
 
-bool cpu_is_amd() {
+// AMD family 1Ah (Zen 5) or later: CPUID leaf 1's base family 0Fh plus its extended family.
+bool cpu_is_amd_zen5_or_later() {
 #if ENSKOG_AVX512_KERNELS
   __builtin_cpu_init();
-  return __builtin_cpu_is("amd");
+  if (!__builtin_cpu_is("amd")) return false;
+  unsigned eax = 0, ebx = 0, ecx = 0, edx = 0;
+  if (__get_cpuid(1, &eax, &ebx, &ecx, &edx) == 0) return false;
+  const unsigned base = (eax >> 8U) & 0xFU;
+  const unsigned extended = (eax >> 20U) & 0xFFU;
+  return base == 0xFU && base + extended >= 0x1AU;
 #else
   return false;
 #endif
@@ -43,7 +53,7 @@ const char* name(VectorKernels kernels) { return kernels == VectorKernels::avx51
 
 VectorKernels vector_kernels_from(const std::string& setting) {
   if (setting.empty() || setting == "auto") {
-    return avx512_kernels_available() && cpu_is_amd() ? VectorKernels::avx512 : VectorKernels::baseline;
+    return avx512_kernels_available() && cpu_is_amd_zen5_or_later() ? VectorKernels::avx512 : VectorKernels::baseline;
   }
   if (setting == "baseline") return VectorKernels::baseline;
   if (setting == "avx512") {

@@ -18,14 +18,14 @@ RandomAccelerationDriver::RandomAccelerationDriver(const RandomAccelerationSetti
 
 namespace {
 
-// A number uniform in [-1, 1) from the top 24 bits of a word: exact in a float.
-inline float symmetric24(std::uint32_t bits) {
-  return static_cast<float>(static_cast<std::int32_t>(bits) >> 8) * 0x1.0p-23F;
-}
+// The top 24 bits of a word as a signed integer in [-2^23, 2^23), and as a number
+// uniform in [-1, 1) on a grid of 2^-23 (exact in a float).
+inline std::int32_t top24(std::uint32_t bits) { return static_cast<std::int32_t>(bits) >> 8; }
+inline float symmetric24(std::uint32_t bits) { return static_cast<float>(top24(bits)) * 0x1.0p-23F; }
 
 struct KickSums {
   Vec3 sum;       // of the kicks
-  double square;  // of their squared lengths
+  double square;  // of their squared lengths, as R^2 (units of 2^-46)
 };
 
 // A kick's component in [-1, 1] as a fixed-point integer, in units of 2^-23, the grid R
@@ -43,15 +43,13 @@ struct KickBlockSums {
 };
 
 // dv = R u, in units of the kick a dt 2^-23, from three words per particle, and their
-// sums (|dv|^2 summed as R^2: |u| = 1 to a float's rounding, and R^2 is an exact
-// integer in these units, so the sum is the same in any order and vector width): R from r_bits; u by Archimedes'
-// theorem, its z uniform in [-1, 1) (z_bits) and its azimuth uniform (phi_bits: the top two bits a quarter turn, the
-// next 24 an angle t in
-// [-pi/4, pi/4), whose sine and cosine a polynomial gives). Single precision (24 bits of
-// each draw) does the work of eight particles per AVX2 instruction, sixteen per AVX-512 one; a step's kicks are
-// random numbers, and 24 bits resolve their law as finely as any run samples it. No
-// draw is rejected, so the loop has no branch and vectorises (omp simd: the sums are
-// taken in vector lanes).
+// sums: R from r_bits; u by Archimedes' theorem, its z uniform in [-1, 1) (z_bits) and
+// its azimuth uniform (phi_bits: the top two bits a quarter turn, the next 24 an angle t
+// in [-pi/4, pi/4), whose sine and cosine a polynomial gives). |dv|^2 is summed as R^2:
+// |u| = 1 to a float's rounding, and R^2 is an integer on R's grid, so its sum is exact
+// in any order and vector width. Single precision (24 bits of each draw) does the work
+// of eight particles per AVX2 instruction; 24 bits resolve the law as finely as any run
+// samples it. No draw is rejected, so the loop has no branch and vectorises.
 [[gnu::always_inline]] inline KickBlockSums kick_block_from_bits(
     std::size_t begin, std::size_t end, const std::uint32_t* __restrict r_bits, const std::uint32_t* __restrict z_bits,
     const std::uint32_t* __restrict phi_bits, std::int32_t* __restrict dvx, std::int32_t* __restrict dvy,
@@ -61,7 +59,7 @@ struct KickBlockSums {
   double sq = 0.0;
 #pragma omp simd reduction(+ : sx, sy, sz, sq)
   for (std::size_t i = begin; i < end; ++i) {
-    const std::int32_t r24 = static_cast<std::int32_t>(r_bits[i]) >> 8;
+    const std::int32_t r24 = top24(r_bits[i]);
     const float r = static_cast<float>(r24) * 0x1.0p-23F;
     const float uz = symmetric24(z_bits[i]);
     const std::uint32_t w = phi_bits[i];

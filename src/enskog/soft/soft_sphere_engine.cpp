@@ -99,7 +99,9 @@ template <bool Kicked, bool Vector>
   double sum = 0.0;
   if constexpr (Vector) {
     // Eight lanes in every build: the sum of each lane, and their final tree, are the
-    // same at AVX2's width and AVX-512's.
+    // same at AVX2's width and AVX-512's. simdlen is a request, which GCC 12 keeps (the
+    // unit test compares the builds); eight explicit partial sums cost 10 % of a
+    // random-acceleration step.
 #pragma omp simd simdlen(8) reduction(max : moved2) reduction(+ : sum)
     for (std::size_t i = begin; i < end; ++i) body(i, moved2, sum);
   } else {
