@@ -1,7 +1,8 @@
-// The per-particle kernels built twice, for the build's instruction set and for AVX-512
-// (core/vector_kernels.hpp), give the same bits: a soft-sphere run with a tuned random
-// acceleration, whose amplitude follows the kicks' sums and the drift's energy account,
-// ends in the same state with either. ENSKOG_SIMD's values are checked where they enter.
+// The per-particle kernels built for the build's instruction set and for AVX-512 on
+// 256- and 512-bit vectors (core/vector_kernels.hpp) give the same bits: a soft-sphere
+// run with a tuned random acceleration, whose amplitude follows the kicks' sums and the
+// drift's energy account, ends in the same state with each. ENSKOG_SIMD's values are
+// checked where they enter.
 #include <gtest/gtest.h>
 
 #include <cstdlib>
@@ -45,18 +46,20 @@ RunEnd tuned_run(VectorKernels kernels, int threads) {
   return {s.particles.x, s.particles.vx, s.particles.vz, driver.describe()["amplitude"].get<double>()};
 }
 
-TEST(VectorKernels, BothBuildsGiveTheSameBits) {
+TEST(VectorKernels, EveryBuildGivesTheSameBits) {
   if (!avx512_kernels_available())
     GTEST_SKIP() << "no AVX-512 build of the kernels on this CPU or build: one build runs";
   const VectorKernels before = vector_kernels();
   for (const int threads : {1, 3}) {
     const RunEnd baseline = tuned_run(VectorKernels::baseline, threads);
-    const RunEnd avx512 = tuned_run(VectorKernels::avx512, threads);
     EXPECT_NE(baseline.amplitude, 5.0) << "the amplitude was tuned";
-    EXPECT_EQ(baseline.amplitude, avx512.amplitude) << threads;
-    EXPECT_EQ(baseline.x, avx512.x) << threads;
-    EXPECT_EQ(baseline.vx, avx512.vx) << threads;
-    EXPECT_EQ(baseline.vz, avx512.vz) << threads;
+    for (const VectorKernels kernels : {VectorKernels::avx512_256, VectorKernels::avx512}) {
+      const RunEnd other = tuned_run(kernels, threads);
+      EXPECT_EQ(baseline.amplitude, other.amplitude) << name(kernels) << " " << threads;
+      EXPECT_EQ(baseline.x, other.x) << name(kernels) << " " << threads;
+      EXPECT_EQ(baseline.vx, other.vx) << name(kernels) << " " << threads;
+      EXPECT_EQ(baseline.vz, other.vz) << name(kernels) << " " << threads;
+    }
   }
   set_vector_kernels(before);
 }
@@ -65,19 +68,21 @@ TEST(VectorKernels, SettingIsCheckedWhereItEnters) {
   EXPECT_EQ(vector_kernels_from("baseline"), VectorKernels::baseline);
   const VectorKernels automatic = vector_kernels_from("auto");
   EXPECT_EQ(vector_kernels_from(""), automatic);
-  if (automatic == VectorKernels::avx512) EXPECT_TRUE(avx512_kernels_available());
-  if (avx512_kernels_available()) {
-    EXPECT_EQ(vector_kernels_from("avx512"), VectorKernels::avx512);
-  } else {
-    EXPECT_THROW(vector_kernels_from("avx512"), Error);
-    EXPECT_THROW(set_vector_kernels(VectorKernels::avx512), Error);
+  EXPECT_EQ(automatic != VectorKernels::baseline, avx512_kernels_available());
+  for (const VectorKernels kernels : {VectorKernels::avx512_256, VectorKernels::avx512}) {
+    if (avx512_kernels_available()) {
+      EXPECT_EQ(vector_kernels_from(name(kernels)), kernels);
+    } else {
+      EXPECT_THROW(vector_kernels_from(name(kernels)), Error);
+      EXPECT_THROW(set_vector_kernels(kernels), Error);
+    }
   }
   try {
     vector_kernels_from("sse9");
     FAIL() << "an unknown value was taken";
   } catch (const Error& e) {
     EXPECT_EQ(e.key(), "ENSKOG_SIMD");
-    EXPECT_NE(std::string(e.what()).find("auto, baseline or avx512"), std::string::npos);
+    EXPECT_NE(std::string(e.what()).find("auto, baseline, avx512_256 or avx512"), std::string::npos);
   }
 }
 

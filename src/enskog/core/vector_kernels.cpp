@@ -1,6 +1,8 @@
 #include "enskog/core/vector_kernels.hpp"
 
+#include <array>
 #include <atomic>
+#include <cstddef>
 #include <cstdlib>
 
 #include "enskog/core/error.hpp"
@@ -42,6 +44,14 @@ bool cpu_is_amd_zen5_or_later() {
 constexpr int unset = -1;
 std::atomic<int> chosen{unset};
 
+// ENSKOG_SIMD's values for each choice, in the enum's order.
+constexpr std::array<const char*, 3> kernel_names = {"baseline", "avx512_256", "avx512"};
+
+void require_avx512(const std::string& setting) {
+  if (!avx512_kernels_available())
+    throw Error("ENSKOG_SIMD", "\"" + setting + "\"", "this CPU or build has no AVX-512 kernels: use auto or baseline");
+}
+
 }  // namespace
 
 bool avx512_kernels_available() {
@@ -49,19 +59,20 @@ bool avx512_kernels_available() {
   return available;
 }
 
-const char* name(VectorKernels kernels) { return kernels == VectorKernels::avx512 ? "avx512" : "baseline"; }
+const char* name(VectorKernels kernels) { return kernel_names.at(static_cast<std::size_t>(kernels)); }
 
 VectorKernels vector_kernels_from(const std::string& setting) {
   if (setting.empty() || setting == "auto") {
-    return avx512_kernels_available() && cpu_is_amd_zen5_or_later() ? VectorKernels::avx512 : VectorKernels::baseline;
+    if (!avx512_kernels_available()) return VectorKernels::baseline;
+    return cpu_is_amd_zen5_or_later() ? VectorKernels::avx512 : VectorKernels::avx512_256;
   }
-  if (setting == "baseline") return VectorKernels::baseline;
-  if (setting == "avx512") {
-    if (!avx512_kernels_available())
-      throw Error("ENSKOG_SIMD", "\"avx512\"", "this CPU or build has no AVX-512 kernels: use auto or baseline");
-    return VectorKernels::avx512;
+  for (std::size_t k = 0; k < kernel_names.size(); ++k) {
+    if (setting != kernel_names[k]) continue;
+    const auto kernels = static_cast<VectorKernels>(k);
+    if (kernels != VectorKernels::baseline) require_avx512(setting);
+    return kernels;
   }
-  throw Error("ENSKOG_SIMD", "\"" + setting + "\"", "must be auto, baseline or avx512");
+  throw Error("ENSKOG_SIMD", "\"" + setting + "\"", "must be auto, baseline, avx512_256 or avx512");
 }
 
 VectorKernels vector_kernels() {
@@ -75,8 +86,7 @@ VectorKernels vector_kernels() {
 }
 
 void set_vector_kernels(VectorKernels kernels) {
-  if (kernels == VectorKernels::avx512 && !avx512_kernels_available())
-    throw Error("ENSKOG_SIMD", "\"avx512\"", "this CPU or build has no AVX-512 kernels: use auto or baseline");
+  if (kernels != VectorKernels::baseline) require_avx512(name(kernels));
   chosen.store(static_cast<int>(kernels), std::memory_order_relaxed);
 }
 

@@ -45,6 +45,9 @@ namespace {
 void fill_baseline(XoshiroLanes& lanes, std::uint32_t* out, std::size_t count) { fill_lanes(lanes, out, count); }
 
 #if ENSKOG_AVX512_KERNELS
+ENSKOG_AVX512_256_KERNEL void fill_avx512_256(XoshiroLanes& lanes, std::uint32_t* out, std::size_t count) {
+  fill_lanes(lanes, out, count);
+}
 // All sixteen lanes in one register per state word.
 ENSKOG_AVX512_KERNEL void fill_avx512(XoshiroLanes& lanes, std::uint32_t* out, std::size_t count) {
   fill_lanes(lanes, out, count);
@@ -56,7 +59,14 @@ ENSKOG_AVX512_KERNEL void fill_avx512(XoshiroLanes& lanes, std::uint32_t* out, s
 void fill_random_bits(XoshiroLanes& lanes, std::uint32_t* out, std::size_t count) {
   if (count % xoshiro_lane_count != 0) throw Error("fill_random_bits: the count must be a multiple of the lanes");
 #if ENSKOG_AVX512_KERNELS
-  if (use_avx512_kernels()) return fill_avx512(lanes, out, count);
+  switch (vector_kernels()) {
+    case VectorKernels::avx512:
+      return fill_avx512(lanes, out, count);
+    case VectorKernels::avx512_256:
+      return fill_avx512_256(lanes, out, count);
+    case VectorKernels::baseline:
+      break;
+  }
 #endif
   fill_baseline(lanes, out, count);
 }

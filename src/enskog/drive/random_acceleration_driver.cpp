@@ -107,6 +107,12 @@ struct KickBlockSums {
 }
 
 #if ENSKOG_AVX512_KERNELS
+[[gnu::noinline]] ENSKOG_AVX512_256_KERNEL KickSums kicks_avx512_256(std::size_t n, const std::uint32_t* r_bits,
+                                                                     const std::uint32_t* z_bits,
+                                                                     const std::uint32_t* phi_bits, std::int32_t* dvx,
+                                                                     std::int32_t* dvy, std::int32_t* dvz) {
+  return kicks_from_bits(n, r_bits, z_bits, phi_bits, dvx, dvy, dvz);
+}
 // Sixteen particles per instruction (vector_kernels.hpp).
 [[gnu::noinline]] ENSKOG_AVX512_KERNEL KickSums kicks_avx512(std::size_t n, const std::uint32_t* r_bits,
                                                              const std::uint32_t* z_bits, const std::uint32_t* phi_bits,
@@ -118,7 +124,14 @@ struct KickBlockSums {
 KickSums draw_kicks_from_bits(std::size_t n, const std::uint32_t* r_bits, const std::uint32_t* z_bits,
                               const std::uint32_t* phi_bits, std::int32_t* dvx, std::int32_t* dvy, std::int32_t* dvz) {
 #if ENSKOG_AVX512_KERNELS
-  if (use_avx512_kernels()) return kicks_avx512(n, r_bits, z_bits, phi_bits, dvx, dvy, dvz);
+  switch (vector_kernels()) {
+    case VectorKernels::avx512:
+      return kicks_avx512(n, r_bits, z_bits, phi_bits, dvx, dvy, dvz);
+    case VectorKernels::avx512_256:
+      return kicks_avx512_256(n, r_bits, z_bits, phi_bits, dvx, dvy, dvz);
+    case VectorKernels::baseline:
+      break;
+  }
 #endif
   return kicks_baseline(n, r_bits, z_bits, phi_bits, dvx, dvy, dvz);
 }

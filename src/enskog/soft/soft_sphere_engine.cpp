@@ -134,11 +134,14 @@ template <bool Kicked>
 }
 
 #if ENSKOG_AVX512_KERNELS
+// Eight doubles a round fill two 256-bit vectors: AVX-512 gains its 32 registers here,
+// not its width, for both AVX-512 choices.
 template <bool Kicked>
-[[gnu::noinline]] ENSKOG_AVX512_KERNEL double kick_drift_avx512(std::size_t begin, std::size_t end, VelocityArrays v,
-                                                                ForceArrays f, KickArrays kick, double* x, double* y,
-                                                                double* z, const double* x0, const double* y0,
-                                                                const double* z0, DriftStep step, double* work) {
+[[gnu::noinline]] ENSKOG_AVX512_256_KERNEL double kick_drift_avx512(std::size_t begin, std::size_t end,
+                                                                    VelocityArrays v, ForceArrays f, KickArrays kick,
+                                                                    double* x, double* y, double* z, const double* x0,
+                                                                    const double* y0, const double* z0, DriftStep step,
+                                                                    double* work) {
   return kick_drift_range<Kicked>(begin, end, v, f, kick, x, y, z, x0, y0, z0, step, work);
 }
 #endif
@@ -150,7 +153,7 @@ double kick_drift(std::size_t begin, std::size_t end, VelocityArrays v, ForceArr
 #if ENSKOG_AVX512_KERNELS
   // Not the plain drift: its 512-bit build, a pure stream through memory, made two threads
   // at N = 32 000 12 % slower (AMD EPYC, Zen 5).
-  if (Kicked && use_avx512_kernels())
+  if (Kicked && vector_kernels() != VectorKernels::baseline)
     return kick_drift_avx512<Kicked>(begin, end, v, f, kick, x, y, z, x0, y0, z0, step, work);
 #endif
   return kick_drift_baseline<Kicked>(begin, end, v, f, kick, x, y, z, x0, y0, z0, step, work);
