@@ -21,7 +21,7 @@ namespace enskog {
 #endif
 
 // avx512_256: AVX-512's instructions and 32 registers on 256-bit vectors, which no CPU
-// runs at a lower clock (GCC's own default width for AVX-512 CPUs).
+// runs at a lower clock than AVX2 (GCC's own default width for AVX-512 CPUs).
 enum class VectorKernels { baseline, avx512_256, avx512 };
 
 // What the environment variable ENSKOG_SIMD asks for: "auto" (or unset), "baseline",
