@@ -4,8 +4,8 @@
 // One run's mean T carries the gas's own slow fluctuations of T, which no driver that
 // keeps eq 26's law can remove: at N = 500, e = 0.9 and 1e5 + 3e5 steps, single runs at a
 // fixed amplitude scatter by about 2 % at phi = 0.3 and the tuned ones by 2.4 %, by
-// 1.0 % at phi = 0.45 (192 tuned runs of `enskog run`: mean 0.9978 +- 0.0007; 0.9995 +-
-// 0.0007 before the kicks were fixed point, a difference of 1.7 of its errors) and
+// 1.0 % at phi = 0.45 (192 tuned runs of examples/paper_dense_inelastic.toml at ccaab95:
+// mean 0.9978 +- 0.0007; 0.9995 +- 0.0007 before the kicks were fixed point) and
 // about as much at 0.54 (AMD EPYC, release build). The mean over sixteen seeds (its
 // scatter a quarter of a run's) is held within 1 % of the target where the paper drives
 // by random acceleration (phi >= 0.45), four of its standard errors, and within 2.5 %

@@ -18,10 +18,11 @@ RandomAccelerationDriver::RandomAccelerationDriver(const RandomAccelerationSetti
 
 namespace {
 
-// The top 24 bits of a word as a signed integer in [-2^23, 2^23), and as a number
-// uniform in [-1, 1) on a grid of 2^-23 (exact in a float).
+// The top 24 bits of a word as a signed integer in [-2^23, 2^23), and that integer as a
+// number in [-1, 1) on a grid of 2^-23 (exact in a float): uniform, from random bits.
 inline std::int32_t top24(std::uint32_t bits) { return static_cast<std::int32_t>(bits) >> 8; }
-inline float symmetric24(std::uint32_t bits) { return static_cast<float>(top24(bits)) * 0x1.0p-23F; }
+inline float on_grid24(std::int32_t k) { return static_cast<float>(k) * 0x1.0p-23F; }
+inline float symmetric24(std::uint32_t bits) { return on_grid24(top24(bits)); }
 
 struct KickSums {
   Vec3 sum;       // of the kicks
@@ -60,7 +61,7 @@ struct KickBlockSums {
 #pragma omp simd reduction(+ : sx, sy, sz, sq)
   for (std::size_t i = begin; i < end; ++i) {
     const std::int32_t r24 = top24(r_bits[i]);
-    const float r = static_cast<float>(r24) * 0x1.0p-23F;
+    const float r = on_grid24(r24);
     const float uz = symmetric24(z_bits[i]);
     const std::uint32_t w = phi_bits[i];
     const SinCosF t = quarter_sincos(static_cast<float>(static_cast<std::int32_t>(w << 2U) >> 8) * angle_unit);
