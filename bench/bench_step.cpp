@@ -41,6 +41,12 @@ BENCHMARK(BM_Step)->Args({500, 1})->Args({32000, 1})->Args({32000, 2})->Unit(ben
 void BM_VerletBuild(benchmark::State& state) {
   const auto n = static_cast<std::size_t>(state.range(0));
   System s = paper_system(n);
+  {
+    // Melted first: the FCC start has no pair within the list range.
+    RescaleDriver rescale(1.0);
+    SoftSphereEngine engine(s, paper_law(s), SoftEngineSettings{}, rescale);
+    engine.advance(2000);
+  }
   VerletList list(2.0, 0.1, true, static_cast<int>(state.range(1)));
   for (auto _ : state) list.build(s);
   state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(n));

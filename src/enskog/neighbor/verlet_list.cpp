@@ -47,66 +47,103 @@ void VerletList::build(System& system) {
   ++builds_;
 }
 
+namespace {
+
+// Appends the j in [first, last), j > i, within range of i's image (ix, iy, iz) to `out`
+// from `w` on, and returns the new end. A branch-free store (every candidate is written,
+// the end moves on only for a pair in range): whether a pair is in range is a coin toss
+// the branch predictor loses, and a cell holds one or two particles.
+std::size_t append_in_range(std::uint32_t* __restrict out, std::size_t w, const double* __restrict x,
+                            const double* __restrict y, const double* __restrict z, std::uint32_t first,
+                            std::uint32_t last, double ix, double iy, double iz, double range2, std::uint32_t code) {
+  for (std::uint32_t j = first; j < last; ++j) {
+    const double dx = ix - x[j];
+    const double dy = iy - y[j];
+    const double dz = iz - z[j];
+    out[w] = (j << VerletList::shift_bits) | code;
+    w += static_cast<std::size_t>(dx * dx + dy * dy + dz * dz < range2);
+  }
+  return w;
+}
+
+}  // namespace
+
 void VerletList::build_rows_from_cells(const System& system, const CellList& cells, double list_range) {
   // After the reorder, cell c holds the particles cell_start[c] .. cell_start[c+1] - 1.
   const auto& p = system.particles;
   const std::size_t n = p.size();
   const int nc = cells.cells_per_side();
-  const auto& start = cells.cell_start();
+  const std::uint32_t* start = cells.cell_start().data();
   const double length = system.box.length();
   const double offset = system.box.shear_offset();
   const double range2 = list_range * list_range;
+  const double* x = p.x.data();
+  const double* y = p.y.data();
+  const double* z = p.z.data();
   offsets_.assign(n + 1, 0);
-  std::vector<std::vector<std::uint32_t>> rows(static_cast<std::size_t>(threads_));
-  std::vector<std::size_t> chunk_begin(static_cast<std::size_t>(threads_) + 1, n);
+  rows_.resize(static_cast<std::size_t>(threads_));
+  std::vector<std::size_t> row_sizes(static_cast<std::size_t>(threads_), 0);
   for_each_chunk(n, threads_, [&](std::size_t begin, std::size_t end, int k) {
-    auto& out = rows[static_cast<std::size_t>(k)];
-    out.clear();
-    chunk_begin[static_cast<std::size_t>(k)] = begin;
+    auto& out = rows_[static_cast<std::size_t>(k)];
+    std::size_t w = 0;
     for (std::size_t i = begin; i < end; ++i) {
-      const int cx = cells.cell_coordinate(p.x[i]);
-      const int cy = cells.cell_coordinate(p.y[i]);
-      const int cz = cells.cell_coordinate(p.z[i]);
-      const std::size_t row_start = out.size();
+      const int cx = cells.cell_coordinate(x[i]);
+      const int cy = cells.cell_coordinate(y[i]);
+      const int cz = cells.cell_coordinate(z[i]);
+      const std::size_t row_start = w;
+      const auto after_i = static_cast<std::uint32_t>(i) + 1;
+      // The scan order, which is the order of each row (and of the pair loop's force
+      // additions): the 27 cells by z, y, x offset, each cell's particles ascending.
+      const auto scan = [&](std::size_t first_cell, std::size_t last_cell, double ix, double iy, double iz,
+                            std::uint32_t code) {
+        const std::uint32_t first = std::max(start[first_cell], after_i);
+        const std::uint32_t last = start[last_cell + 1];
+        if (first >= last) return;
+        if (out.size() < w + (last - first)) out.resize(std::max<std::size_t>(2 * out.size(), w + (last - first)));
+        w = append_in_range(out.data(), w, x, y, z, first, last, ix, iy, iz, range2, code);
+      };
       for (int oz = -1; oz <= 1; ++oz) {
+        int sz = 0;
+        const int nz = CellList::wrap_cell(cz + oz, nc, sz);
+        const double iz = z[i] + sz * length;  // r_ij = r_i - r_j + s L (+ s_y offset)
         for (int oy = -1; oy <= 1; ++oy) {
           int sy = 0;
           const int ny = CellList::wrap_cell(cy + oy, nc, sy);
           // Across the sliding boundary i's image is displaced by sy * offset in x: scan
           // the cells around the displaced x (with |offset| <= L/2 and at least three
           // cells a side, the image's total x shift stays in {-1, 0, 1}).
-          const double xi = p.x[i] + sy * offset;
+          const double xi = x[i] + sy * offset;
           const double periods = sy == 0 ? 0.0 : std::floor(xi / length);
           const int cxi = sy == 0 ? cx : cells.cell_coordinate(xi - periods * length);
+          const double iy = y[i] + sy * length;
+          const std::size_t row =
+              static_cast<std::size_t>(nc) *
+              (static_cast<std::size_t>(ny) + static_cast<std::size_t>(nc) * static_cast<std::size_t>(nz));
+          if (cxi >= 1 && cxi + 1 < nc) {
+            // No wrap in x: the three cells are consecutive in the store, one run.
+            const int sx = -static_cast<int>(periods);
+            scan(row + static_cast<std::size_t>(cxi - 1), row + static_cast<std::size_t>(cxi + 1), xi + sx * length, iy,
+                 iz, shift_code(sx, sy, sz));
+            continue;
+          }
           for (int ox = -1; ox <= 1; ++ox) {
             int sx = 0;
-            int sz = 0;
             const int nx = CellList::wrap_cell(cxi + ox, nc, sx);
-            const int nz = CellList::wrap_cell(cz + oz, nc, sz);
             sx -= static_cast<int>(periods);
-            const std::size_t c = static_cast<std::size_t>(nx + nc * (ny + nc * nz));
-            const double ix = xi + sx * length;  // r_ij = r_i - r_j + s L (+ s_y offset)
-            const double iy = p.y[i] + sy * length;
-            const double iz = p.z[i] + sz * length;
-            const std::uint32_t code = shift_code(sx, sy, sz);
-            for (std::uint32_t j = std::max<std::uint32_t>(start[c], static_cast<std::uint32_t>(i) + 1);
-                 j < start[c + 1]; ++j) {
-              const double dx = ix - p.x[j];
-              const double dy = iy - p.y[j];
-              const double dz = iz - p.z[j];
-              if (dx * dx + dy * dy + dz * dz < range2) out.push_back((j << shift_bits) | code);
-            }
+            const std::size_t c = row + static_cast<std::size_t>(nx);
+            scan(c, c, xi + sx * length, iy, iz, shift_code(sx, sy, sz));
           }
         }
       }
-      offsets_[i + 1] = static_cast<std::uint32_t>(out.size() - row_start);
+      offsets_[i + 1] = static_cast<std::uint32_t>(w - row_start);
     }
+    row_sizes[static_cast<std::size_t>(k)] = w;
   });
   for (std::size_t i = 0; i < n; ++i) offsets_[i + 1] += offsets_[i];
   entries_.resize(offsets_[n]);
   for_each_chunk(n, threads_, [&](std::size_t begin, std::size_t /*end*/, int k) {
-    const auto& out = rows[static_cast<std::size_t>(k)];
-    std::copy(out.begin(), out.end(), entries_.begin() + offsets_[begin]);
+    const auto& out = rows_[static_cast<std::size_t>(k)];
+    std::copy_n(out.begin(), row_sizes[static_cast<std::size_t>(k)], entries_.begin() + offsets_[begin]);
   });
 }
 
@@ -146,8 +183,11 @@ void VerletList::fill_bands(double box_length) {
   for (std::size_t b = 0; b < bands; ++b) lower2[b] = std::pow(cutoff_ + static_cast<double>(b) * band_width(), 2);
   band_.resize(entries_.size());
   band_offsets_.assign(bands * stride, 0);
-  // Rows are independent: each thread places its rows' pairs in their bands ...
-  for_each_chunk(n, threads_, [&](std::size_t begin, std::size_t end, int /*k*/) {
+  std::vector<std::array<std::uint32_t, bands>> chunk_totals(static_cast<std::size_t>(threads_));
+  // Rows are independent: each thread places its rows' pairs in their bands and counts
+  // them, ...
+  for_each_chunk(n, threads_, [&](std::size_t begin, std::size_t end, int c) {
+    std::array<std::uint32_t, bands> totals{};  // local: the chunks' totals share a cache line
     for (std::size_t i = begin; i < end; ++i) {
       for (std::uint32_t k = offsets_[i]; k < offsets_[i + 1]; ++k) {
         const std::uint32_t j = entries_[k] >> shift_bits;
@@ -156,22 +196,37 @@ void VerletList::fill_bands(double box_length) {
         const double dy = y0_[i] - y0_[j] + s.y;
         const double dz = z0_[i] - z0_[j] + s.z;
         const double r2 = dx * dx + dy * dy + dz * dz;
-        std::size_t b = 0;  // the last band whose lower edge the pair reaches
-        while (b + 1 < bands && lower2[b + 1] <= r2) ++b;
+        // The last band whose lower edge the pair reaches, counted without branches (the
+        // edges ascend): a pair's band is as good as random to a branch predictor.
+        std::size_t b = 0;
+        for (std::size_t e = 1; e < bands; ++e) b += static_cast<std::size_t>(lower2[e] <= r2);
         band_[k] = static_cast<std::uint8_t>(b);
         ++band_offsets_[b * stride + i + 1];
+        ++totals[b];
+      }
+    }
+    chunk_totals[static_cast<std::size_t>(c)] = totals;
+  });
+  // ... the counts become starts, band b's rows after all of band b - 1 (each chunk's
+  // first start from the totals of the chunks and bands before it) ...
+  std::vector<std::array<std::uint32_t, bands>> chunk_first(chunk_totals.size());
+  std::uint32_t total = 0;
+  for (std::size_t b = 0; b < bands; ++b) {
+    for (std::size_t c = 0; c < chunk_totals.size(); ++c) {
+      chunk_first[c][b] = total;
+      total += chunk_totals[c][b];
+    }
+  }
+  for_each_chunk(n, threads_, [&](std::size_t begin, std::size_t end, int c) {
+    for (std::size_t b = 0; b < bands; ++b) {
+      std::uint32_t at = chunk_first[static_cast<std::size_t>(c)][b];
+      if (c == 0) band_offsets_[b * stride] = at;
+      for (std::size_t i = begin; i < end; ++i) {
+        at += band_offsets_[b * stride + i + 1];
+        band_offsets_[b * stride + i + 1] = at;
       }
     }
   });
-  // ... the counts become starts, band b's rows after all of band b - 1 ...
-  std::uint32_t total = 0;
-  for (std::size_t b = 0; b < bands; ++b) {
-    band_offsets_[b * stride] = total;
-    for (std::size_t i = 0; i < n; ++i) {
-      total += band_offsets_[b * stride + i + 1];
-      band_offsets_[b * stride + i + 1] = total;
-    }
-  }
   // ... and each thread copies its rows' pairs to their places.
   band_entries_.resize(entries_.size());
   band_owners_.resize(entries_.size());

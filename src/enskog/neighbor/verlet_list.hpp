@@ -77,7 +77,8 @@ class VerletList {
 
  private:
   // Rows straight from the cells of a store in cell order: each particle scans the 27
-  // cells around its own and keeps j > i. Rows are independent, so threads build them.
+  // cells around its own (nine runs of three cells adjacent in the store, where x does not
+  // wrap) and keeps j > i. Rows are independent, so threads build them.
   void build_rows_from_cells(const System& system, const CellList& cells, double list_range);
   // Rows from any pair search (small boxes, unsorted stores).
   void build_rows_from_pairs(const System& system, double list_range);
@@ -94,10 +95,11 @@ class VerletList {
   std::vector<std::uint32_t> offsets_;
   std::vector<std::uint32_t> entries_;  // (j << shift_bits) | shift_code
   std::vector<std::uint32_t> band_entries_, band_owners_;
-  std::vector<std::uint32_t> band_offsets_;  // bands blocks of size() + 1
-  std::vector<std::uint8_t> band_;           // scratch of fill_bands: each entry's band
-  std::vector<double> x0_, y0_, z0_;         // positions at the last build
-  double offset_at_build_ = 0.0;             // the (folded) shear offset at the last build
+  std::vector<std::uint32_t> band_offsets_;       // bands blocks of size() + 1
+  std::vector<std::uint8_t> band_;                // scratch of fill_bands: each entry's band
+  std::vector<std::vector<std::uint32_t>> rows_;  // scratch of build_rows_from_cells: each thread's rows
+  std::vector<double> x0_, y0_, z0_;              // positions at the last build
+  double offset_at_build_ = 0.0;                  // the (folded) shear offset at the last build
 };
 
 }  // namespace enskog
