@@ -134,36 +134,62 @@ PairForces::PairForces(int threads) : threads_(std::max(threads, 1)) {
 
 PairSums PairForces::compute(System& system, const VerletList& list, const NormalContactLaw& law, double kick,
                              bool with_stress, std::size_t bands) {
-  auto& p = system.particles;
-  const auto shifts = shift_table(system.box);
-  const auto vx_shifts = velocity_shift_table(system.box);
-  const double range2 = law.range() * law.range();
-  const std::size_t n = p.size();
-
-  const auto pairs = [&](std::size_t begin, std::size_t end, int k) {
-    const auto kk = static_cast<std::size_t>(k);
-    partial_[kk] =
-        with_stress
-            ? pair_block<true>(p, list, bands, law, shifts, vx_shifts, range2, kick, begin, end, deferred_[kk])
-            : pair_block<false>(p, list, bands, law, shifts, vx_shifts, range2, kick, begin, end, deferred_[kk]);
-  };
-  // Each owner adds the forces deferred to its block, in thread order, and corrects the
-  // kinetic-energy sum for the changed forces.
-  const auto deferred = [&](std::size_t begin, std::size_t end, int k) {
-    double& speed2 = partial_[static_cast<std::size_t>(k)].kicked_speed2;
-    for (const auto& buffer : deferred_) {
-      for (const DeferredForce& d : buffer) {
-        if (d.j < begin || d.j >= end) continue;
-        speed2 -= kicked_speed2_of(p, d.j, kick);
-        p.fx[d.j] -= d.fx;
-        p.fy[d.j] -= d.fy;
-        p.fz[d.j] -= d.fz;
-        speed2 += kicked_speed2_of(p, d.j, kick);
-      }
-    }
-  };
+  prepare(system, list, law, kick, with_stress);
   // One block defers nothing: its second pass finds no entries.
-  for_each_chunk_then(n, threads_, pairs, deferred);
+  for_each_chunk_then(
+      system.particles.size(), threads_, [&](std::size_t, std::size_t, int k) { pairs(k, bands); },
+      [&](std::size_t, std::size_t, int k) { deferred(k); });
+  return sum();
+}
+
+void PairForces::prepare(System& system, const VerletList& list, const NormalContactLaw& law, double kick,
+                         bool with_stress) {
+  job_.system = &system;
+  job_.list = &list;
+  job_.law = &law;
+  job_.kick = kick;
+  job_.with_stress = with_stress;
+  job_.shifts = shift_table(system.box);
+  job_.vx_shifts = velocity_shift_table(system.box);
+  job_.range2 = law.range() * law.range();
+}
+
+std::size_t PairForces::chunk_begin(int chunk) const {
+  return chunk_edge(job_.system->particles.size(), threads_, chunk);
+}
+
+void PairForces::pairs(int chunk, std::size_t bands) {
+  const auto k = static_cast<std::size_t>(chunk);
+  const Job& j = job_;
+  const std::size_t begin = chunk_begin(chunk);
+  const std::size_t end = chunk_begin(chunk + 1);
+  partial_[k] = j.with_stress ? pair_block<true>(j.system->particles, *j.list, bands, *j.law, j.shifts, j.vx_shifts,
+                                                 j.range2, j.kick, begin, end, deferred_[k])
+                              : pair_block<false>(j.system->particles, *j.list, bands, *j.law, j.shifts, j.vx_shifts,
+                                                  j.range2, j.kick, begin, end, deferred_[k]);
+}
+
+// Each owner adds the forces deferred to its block, in thread order, and corrects the
+// kinetic-energy sum for the changed forces.
+void PairForces::deferred(int chunk) {
+  Particles& p = job_.system->particles;
+  const double kick = job_.kick;
+  const std::size_t begin = chunk_begin(chunk);
+  const std::size_t end = chunk_begin(chunk + 1);
+  double& speed2 = partial_[static_cast<std::size_t>(chunk)].kicked_speed2;
+  for (const auto& buffer : deferred_) {
+    for (const DeferredForce& d : buffer) {
+      if (d.j < begin || d.j >= end) continue;
+      speed2 -= kicked_speed2_of(p, d.j, kick);
+      p.fx[d.j] -= d.fx;
+      p.fy[d.j] -= d.fy;
+      p.fz[d.j] -= d.fz;
+      speed2 += kicked_speed2_of(p, d.j, kick);
+    }
+  }
+}
+
+PairSums PairForces::sum() const {
   PairSums total;
   for (const auto& part : partial_) add(total, part);
   return total;

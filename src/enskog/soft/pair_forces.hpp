@@ -9,12 +9,14 @@
 // combined in thread order, so results are deterministic for a given thread count.
 #pragma once
 
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <vector>
 
 #include "enskog/contact/normal_contact_law.hpp"
 #include "enskog/core/system.hpp"
+#include "enskog/core/vec3.hpp"
 #include "enskog/neighbor/verlet_list.hpp"
 #include "enskog/soft/pair_sums.hpp"
 
@@ -42,8 +44,30 @@ class PairForces {
                    bool with_stress = true, std::size_t bands = VerletList::bands);
   [[nodiscard]] int threads() const { return threads_; }
 
+  // compute() in pieces, for a caller that runs the threads itself (SoftSphereEngine's
+  // team): prepare() once; pairs(k, bands) for each chunk k of threads() over the
+  // particles; once all are done, deferred(k) for each chunk; then sum(). The same bits as
+  // compute(). The system, list and law must outlive the pieces.
+  void prepare(System& system, const VerletList& list, const NormalContactLaw& law, double kick, bool with_stress);
+  void pairs(int chunk, std::size_t bands);
+  void deferred(int chunk);
+  [[nodiscard]] PairSums sum() const;
+
  private:
+  struct Job {
+    System* system = nullptr;
+    const VerletList* list = nullptr;
+    const NormalContactLaw* law = nullptr;
+    double kick = 0.0;
+    bool with_stress = true;
+    std::array<Vec3, 27> shifts{};
+    std::array<double, 27> vx_shifts{};
+    double range2 = 0.0;
+  };
+  [[nodiscard]] std::size_t chunk_begin(int chunk) const;
+
   int threads_;
+  Job job_;
   std::vector<std::vector<DeferredForce>> deferred_;  // one per thread
   std::vector<PairSums> partial_;                     // one per thread
 };

@@ -1,9 +1,13 @@
 #include "enskog/soft/soft_sphere_engine.hpp"
 
+#include <omp.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <exception>
 #include <limits>
+#include <optional>
 
 #include "enskog/core/parallel.hpp"
 #include "enskog/core/vector_kernels.hpp"
@@ -209,66 +213,149 @@ SoftSphereEngine::SoftSphereEngine(System& system, const NormalContactLaw& law, 
 void SoftSphereEngine::advance(std::uint64_t k) {
   // Only the last step's pair sums are seen (by the observers): the others skip the
   // stress tensors.
-  // Each step's overlap and kinetic energy are at hand from the pair loop: checking them
-  // costs two comparisons a step.
-  for (std::uint64_t n = 0; n < k; ++n) {
-    one_step(n + 1 == k);
-    if (pair_sums_.max_overlap > settings_.max_overlap || !std::isfinite(kinetic_energy_)) {
-      instability_ = {true, system_.time, pair_sums_.max_overlap, !std::isfinite(kinetic_energy_)};
-      break;
+  for (std::uint64_t n = 0; n < k && !instability_.found;) {
+    if (settings_.threads > 1 && !system_.box.sheared()) {
+      n += team_steps(k - n);
+      if (n == k || instability_.found) break;
+      // The team stopped after the drift of a step that needs a list build: the rest of
+      // that step here, where the build has the threads to itself.
+      after_drift(n + 1 == k);
+    } else {
+      half_kick_and_drift();
+      after_drift(n + 1 == k);
     }
+    ++n;
   }
   synchronize();
 }
 
-void SoftSphereEngine::one_step(bool with_stress) {
-  half_kick_and_drift();
+void SoftSphereEngine::after_drift(bool with_stress) {
   update_neighbors_if_needed();
   compute_forces(with_stress);
+  end_step();
+}
+
+void SoftSphereEngine::end_step() {
   measure_half_kicked_energy();
   drive();
   system_.time += settings_.dt;
   ++steps_;
+  // Each step's overlap and kinetic energy are at hand from the pair loop: checking them
+  // costs two comparisons a step.
+  if (pair_sums_.max_overlap > settings_.max_overlap || !std::isfinite(kinetic_energy_)) {
+    instability_ = {true, system_.time, pair_sums_.max_overlap, !std::isfinite(kinetic_energy_)};
+  }
+}
+
+std::uint64_t SoftSphereEngine::team_steps(std::uint64_t k) {
+  // The steps of one list's life in one parallel region: the threads meet at spin
+  // barriers, four a step, in place of starting two regions (a fork and a join each) and
+  // one libgomp barrier. The chunks, and so every bit of the result, are those of the
+  // ordinary path; thread 0 does what that path does between its regions.
+  const int chunks = settings_.threads;
+  const double kick = 0.5 * settings_.dt / system_.mass;
+  std::uint64_t done = 0;
+  bool go_on = true;  // thread 0's word, read by all after the barrier that follows it
+  std::exception_ptr failure;
+  std::optional<SpinBarrier> barrier;
+  prepare_drift();
+  forces_.prepare(system_, neighbors_, law_, kick, k == 1);
+#pragma omp parallel num_threads(chunks)
+  {
+    const int team = omp_get_num_threads();
+    const int me = omp_get_thread_num();
+#pragma omp single
+    barrier.emplace(team);
+    for (;;) {
+      for (int c = me; c < chunks; c += team) drift_chunk(c);
+      barrier->wait();
+      double farthest2 = 0.0;
+      if (rebuild_due(farthest2)) break;  // the same answer on every thread
+      const std::size_t bands = neighbors_.bands_in_reach(std::sqrt(farthest2), system_.box);
+      for (int c = me; c < chunks; c += team) forces_.pairs(c, bands);
+      barrier->wait();
+      for (int c = me; c < chunks; c += team) forces_.deferred(c);
+      barrier->wait();
+      if (me == 0) {
+        try {
+          finish_drift();
+          pair_sums_ = forces_.sum();
+          end_step();
+          ++done;
+          go_on = done < k && !instability_.found;
+          if (go_on) {
+            prepare_drift();
+            forces_.prepare(system_, neighbors_, law_, kick, done + 1 == k);
+          }
+        } catch (...) {
+          failure = std::current_exception();
+          go_on = false;
+        }
+      }
+      barrier->wait();
+      if (!go_on) break;
+    }
+  }
+  if (failure) std::rethrow_exception(failure);
+  if (go_on) finish_drift();  // left at the list check: the step is the caller's to finish
+  return done;
 }
 
 void SoftSphereEngine::half_kick_and_drift() {
-  auto& p = system_.particles;
+  prepare_drift();
+  for_each_chunk(system_.particles.size(), settings_.threads,
+                 [&](std::size_t /*begin*/, std::size_t /*end*/, int k) { drift_chunk(k); });
+  finish_drift();
+}
+
+void SoftSphereEngine::prepare_drift() {
   const double dt = settings_.dt;
   const double h = 0.5 * dt / system_.mass;
   // A pending second half kick and scale of the last step come first: v = s (v + hF).
-  const double hp = kick_pending_ ? h : 0.0;
-  const double scale = kick_pending_ ? pending_scale_ : 1.0;
-  const double* x0 = neighbors_.reference_x().data();
-  const double* y0 = neighbors_.reference_y().data();
-  const double* z0 = neighbors_.reference_z().data();
+  drift_hp_ = kick_pending_ ? h : 0.0;
+  drift_scale_ = kick_pending_ ? pending_scale_ : 1.0;
+  drift_kicks_ = pending_kicks_;
   // The largest displacement since the list was built says whether to rebuild it
   // (beyond skin/2) and, if not, which of its bands the pair loop must read. A sheared
   // box's offset moves with the positions; its change since the list was built counts
   // against the skin (VerletList::move_limit).
   system_.box.advance_shear(dt);
-  const double limit = neighbors_.move_limit(system_.box);
+  drift_limit_ = neighbors_.move_limit(system_.box);
+}
 
-  auto& moved2 = chunk_moved2_;
+void SoftSphereEngine::drift_chunk(int chunk) {
+  auto& p = system_.particles;
+  const std::size_t begin = chunk_edge(p.size(), settings_.threads, chunk);
+  const std::size_t end = chunk_edge(p.size(), settings_.threads, chunk + 1);
+  const double h = 0.5 * settings_.dt / system_.mass;
   const VelocityArrays v{p.vx.data(), p.vy.data(), p.vz.data()};
   const ForceArrays f{p.fx.data(), p.fy.data(), p.fz.data()};
-  double* x = p.x.data();
-  double* y = p.y.data();
-  double* z = p.z.data();
-  const bool kicked = pending_kicks_ != nullptr;
-  const KickArrays kick = kicked ? kick_arrays(*pending_kicks_) : KickArrays{};  // not read unless kicked
-  auto& work = chunk_work_;
-  const DriftStep step{hp, scale, h, dt};
-  for_each_chunk(p.size(), settings_.threads, [&](std::size_t begin, std::size_t end, int k) {
-    const auto c = static_cast<std::size_t>(k);
-    moved2[c] = kicked ? kick_drift<true>(begin, end, v, f, kick, x, y, z, x0, y0, z0, step, &work[c])
-                       : kick_drift<false>(begin, end, v, f, kick, x, y, z, x0, y0, z0, step, nullptr);
-  });
-  if (kicked) report_kick_work();
+  const double* x0 = neighbors_.reference_x().data();
+  const double* y0 = neighbors_.reference_y().data();
+  const double* z0 = neighbors_.reference_z().data();
+  const DriftStep step{drift_hp_, drift_scale_, h, settings_.dt};
+  const auto c = static_cast<std::size_t>(chunk);
+  if (drift_kicks_ != nullptr) {
+    chunk_moved2_[c] = kick_drift<true>(begin, end, v, f, kick_arrays(*drift_kicks_), p.x.data(), p.y.data(),
+                                        p.z.data(), x0, y0, z0, step, &chunk_work_[c]);
+  } else {  // the kicks are not read
+    chunk_moved2_[c] = kick_drift<false>(begin, end, v, f, KickArrays{}, p.x.data(), p.y.data(), p.z.data(), x0, y0, z0,
+                                         step, nullptr);
+  }
+}
+
+bool SoftSphereEngine::rebuild_due(double& farthest2) const {
+  farthest2 = *std::max_element(chunk_moved2_.begin(), chunk_moved2_.end());
+  return !(drift_limit_ > 0.0) || farthest2 > drift_limit_ * drift_limit_;
+}
+
+void SoftSphereEngine::finish_drift() {
+  if (drift_kicks_ != nullptr) report_kick_work();
   pending_kicks_ = nullptr;
   kick_pending_ = false;
   pending_scale_ = 1.0;
-  const double farthest2 = *std::max_element(moved2.begin(), moved2.end());
-  needs_rebuild_ = !(limit > 0.0) || farthest2 > limit * limit;
+  double farthest2 = 0.0;
+  needs_rebuild_ = rebuild_due(farthest2);
   max_displacement_ = std::sqrt(farthest2);
 }
 

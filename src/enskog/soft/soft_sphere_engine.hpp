@@ -1,6 +1,7 @@
 // The time-driven soft-sphere engine: velocity Verlet over the one pair loop, with a
-// Verlet neighbour list and a driver. one_step() reads as the list of what happens in
-// one time step; ARCHITECTURE.md describes the data flow.
+// Verlet neighbour list and a driver. half_kick_and_drift() and after_drift() read as the
+// list of what happens in one time step; on several threads team_steps() runs the same
+// pieces in one parallel region. ARCHITECTURE.md describes the data flow.
 //
 // To save passes over memory, the second half kick and a driver that only rescales or
 // only adds kicks are not written back at once: they stay pending and are folded into
@@ -63,8 +64,17 @@ class SoftSphereEngine {
   void restore_state(CheckpointReader& in);
 
  private:
-  void one_step(bool with_stress);
-  void half_kick_and_drift();  // also finishes a pending kick and scale
+  // The steps on two or more threads, up to k of them, in one team; returns how many it
+  // finished. It stops early after an unstable step, or after the drift of a step whose
+  // list must be rebuilt (that step is then the caller's to finish: after_drift).
+  std::uint64_t team_steps(std::uint64_t k);
+  void after_drift(bool with_stress);         // the rest of a step: list, forces, driver
+  void end_step();                            // energy, driver, clock, stability check
+  void half_kick_and_drift();                 // also finishes a pending kick and scale
+  void prepare_drift();                       // the drift's factors, from what is pending
+  void drift_chunk(int chunk);                // the drift of one chunk of the particles
+  bool rebuild_due(double& farthest2) const;  // from the chunks' farthest displacements
+  void finish_drift();                        // hands on the kicks' work, clears what was pending
   void update_neighbors_if_needed();
   void compute_forces(bool with_stress);
   void measure_half_kicked_energy();  // kinetic energy of v + h F, without storing it
@@ -86,6 +96,9 @@ class SoftSphereEngine {
   double pending_scale_ = 1.0;                    // ... and then the driver's factor
   const VelocityKicks* pending_kicks_ = nullptr;  // ... and then the driver's kicks
   double max_displacement_ = 0.0;                 // farthest any particle is from where the list was built
+  double drift_hp_ = 0.0, drift_scale_ = 1.0;     // this step's drift: v = s (v + hp F) + kicks + h F
+  const VelocityKicks* drift_kicks_ = nullptr;    // ... with these kicks
+  double drift_limit_ = 0.0;                      // ... and the displacement that calls for a list build
   std::vector<double> chunk_moved2_;              // one per thread: the farthest squared, of its particles
   std::vector<double> chunk_work_;                // one per thread: sum of v . dv of the kicks it added
   std::uint64_t steps_ = 0;
