@@ -5,7 +5,9 @@
 // edges) and stop where one thread stops.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <utility>
 #include <vector>
 
 #include "enskog/app/run_simulation.hpp"
@@ -34,21 +36,41 @@ struct RunEnd {
   std::size_t builds = 0;
   std::uint64_t steps = 0;
   SoftInstability instability;
+  PairSums sums;  // of the last step
 };
 
-// `calls` advance() calls of `steps` steps each.
-RunEnd run(int threads, int calls, std::uint64_t steps, double max_overlap = 1.0) {
+struct Options {
+  int threads = 1;
+  int calls = 1;  // advance() calls of `steps` steps each
+  std::uint64_t steps = 1500;
+  double max_overlap = 1.0;
+  bool team = true;
+  bool kicks = false;  // a tuned random acceleration in place of rescaling
+};
+
+RunEnd run(const Options& o) {
   RunEnd r{dense_gas()};
   RescaleDriver rescale(1.0);
+  RandomAccelerationSettings kick_settings;
+  kick_settings.seed = 11;
+  kick_settings.tune_window = 50;
+  kick_settings.initial_amplitude = 5.0;
+  RandomAccelerationDriver kicks(kick_settings);
   SoftEngineSettings settings;
-  settings.threads = threads;
-  settings.max_overlap = max_overlap;
-  SoftSphereEngine engine(r.system, law_of(r.system), settings, rescale);
-  for (int c = 0; c < calls && !engine.instability().found; ++c) engine.advance(steps);
+  settings.threads = o.threads;
+  settings.max_overlap = o.max_overlap;
+  settings.team = o.team;
+  SoftSphereEngine engine(r.system, law_of(r.system), settings, o.kicks ? static_cast<Driver&>(kicks) : rescale);
+  for (int c = 0; c < o.calls && !engine.instability().found; ++c) engine.advance(o.steps);
   r.builds = engine.neighbors().builds();
   r.steps = engine.steps();
   r.instability = engine.instability();
+  r.sums = engine.pair_sums();
   return r;
+}
+
+RunEnd run(int threads, int calls, std::uint64_t steps, double max_overlap = 1.0) {
+  return run(Options{threads, calls, steps, max_overlap});
 }
 
 double largest_difference(const std::vector<double>& a, const std::vector<double>& b) {
@@ -71,6 +93,53 @@ TEST(SoftEngineThreads, TeamsFollowTheOneThreadTrajectory) {
     EXPECT_LT(largest_difference(many.system.particles.vz, one.system.particles.vz), 1e-9) << threads;
     EXPECT_NEAR(many.system.time, one.system.time, 1e-12);
   }
+}
+
+// The team's chunks are those of the ordinary path's loops: the same bits, also for the
+// last step's stress sums, for steps split into calls (each ending synchronised), and for
+// kicks whose tuning follows the drift's energy account.
+TEST(SoftEngineThreads, TheTeamGivesTheBitsOfTheOrdinaryPath) {
+  for (const bool kicks : {false, true}) {
+    for (const auto [calls, steps] : {std::pair{1, 1500}, std::pair{3, 400}, std::pair{200, 3}}) {
+      Options o{2, calls, static_cast<std::uint64_t>(steps)};
+      o.kicks = kicks;
+      const RunEnd team = run(o);
+      o.team = false;
+      const RunEnd ordinary = run(o);
+      ASSERT_GE(team.builds, 2U);
+      EXPECT_EQ(team.system.particles.x, ordinary.system.particles.x) << kicks << " " << calls;
+      EXPECT_EQ(team.system.particles.vy, ordinary.system.particles.vy) << kicks << " " << calls;
+      EXPECT_EQ(team.sums.virial_contact, ordinary.sums.virial_contact) << kicks << " " << calls;
+      EXPECT_EQ(team.sums.dissipation, ordinary.sums.dissipation) << kicks << " " << calls;
+      EXPECT_EQ(team.sums.potential, ordinary.sums.potential) << kicks << " " << calls;
+      EXPECT_GT(team.sums.dissipation, 0.0) << "the last step's stress sums were made";
+    }
+  }
+}
+
+// An unstable step after the team has left and re-entered for list builds: the bound on
+// the overlap is just above the largest overlap before the second build, so the first
+// step beyond it comes later.
+TEST(SoftEngineThreads, AnUnstableStepAfterListBuildsStopsTheTeamAsTheOrdinaryPath) {
+  double before_second_build = 0.0;
+  {
+    System s = dense_gas();
+    RescaleDriver rescale(1.0);
+    SoftSphereEngine engine(s, law_of(s), SoftEngineSettings{}, rescale);
+    while (engine.neighbors().builds() < 2) {
+      engine.advance(1);
+      before_second_build = std::max(before_second_build, engine.pair_sums().max_overlap);
+    }
+  }
+  Options o{2, 1, 3000, 1.0001 * before_second_build};
+  const RunEnd team = run(o);
+  o.team = false;
+  const RunEnd ordinary = run(o);
+  ASSERT_TRUE(team.instability.found);
+  EXPECT_GE(team.builds, 2U);
+  EXPECT_EQ(team.steps, ordinary.steps);
+  EXPECT_EQ(team.instability.time, ordinary.instability.time);
+  EXPECT_EQ(team.system.particles.x, ordinary.system.particles.x);
 }
 
 TEST(SoftEngineThreads, AnUnstableStepStopsTheTeamWhereOneThreadStops) {

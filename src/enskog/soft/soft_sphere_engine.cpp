@@ -1,6 +1,8 @@
 #include "enskog/soft/soft_sphere_engine.hpp"
 
+#ifdef _OPENMP
 #include <omp.h>
+#endif
 
 #include <algorithm>
 #include <cmath>
@@ -204,7 +206,8 @@ SoftSphereEngine::SoftSphereEngine(System& system, const NormalContactLaw& law, 
       neighbors_(law.range(), settings.skin, settings.sort_by_cell, settings.threads),
       forces_(settings.threads),
       chunk_moved2_(static_cast<std::size_t>(std::max(settings.threads, 1)), 0.0),
-      chunk_work_(chunk_moved2_.size(), 0.0) {
+      chunk_work_(chunk_moved2_.size(), 0.0),
+      chunks_(std::max(settings.threads, 1)) {
   vector_kernels();  // ENSKOG_SIMD is read (and a bad value thrown) here, not inside a threaded loop
   neighbors_.build(system_);
   compute_forces(true);
@@ -213,29 +216,42 @@ SoftSphereEngine::SoftSphereEngine(System& system, const NormalContactLaw& law, 
 void SoftSphereEngine::advance(std::uint64_t k) {
   // Only the last step's pair sums are seen (by the observers): the others skip the
   // stress tensors.
-  for (std::uint64_t n = 0; n < k && !instability_.found;) {
-    if (settings_.threads > 1 && !system_.box.sheared()) {
-      n += team_steps(k - n);
-      if (n == k || instability_.found) break;
+  for (std::uint64_t n = 0; n < k;) {
+    if (team_usable()) {
+      TeamStop stop = TeamStop::finished;
+      n += team_steps(k - n, stop);
+      if (stop == TeamStop::finished || stop == TeamStop::unstable) break;
+      if (stop == TeamStop::driver) continue;  // the driver acts on synchronised velocities
       // The team stopped after the drift of a step that needs a list build: the rest of
       // that step here, where the build has the threads to itself.
-      after_drift(n + 1 == k);
+      ++n;
+      if (after_drift(n == k)) break;
     } else {
       half_kick_and_drift();
-      after_drift(n + 1 == k);
+      ++n;
+      if (after_drift(n == k)) break;
     }
-    ++n;
   }
   synchronize();
 }
 
-void SoftSphereEngine::after_drift(bool with_stress) {
-  update_neighbors_if_needed();
-  compute_forces(with_stress);
-  end_step();
+bool SoftSphereEngine::team_usable() const {
+#ifdef _OPENMP
+  // Threads that spin need a core each; a driver that acts on synchronised velocities
+  // needs the threads for its pass, and so do sheared runs, whose drivers always do.
+  return settings_.team && chunks_ > 1 && chunks_ <= omp_get_num_procs() && driver_folds_ && !system_.box.sheared();
+#else
+  return false;
+#endif
 }
 
-void SoftSphereEngine::end_step() {
+bool SoftSphereEngine::after_drift(bool with_stress) {
+  update_neighbors_if_needed();
+  compute_forces(with_stress);
+  return end_step();
+}
+
+bool SoftSphereEngine::end_step() {
   measure_half_kicked_energy();
   drive();
   system_.time += settings_.dt;
@@ -244,26 +260,33 @@ void SoftSphereEngine::end_step() {
   // costs two comparisons a step.
   if (pair_sums_.max_overlap > settings_.max_overlap || !std::isfinite(kinetic_energy_)) {
     instability_ = {true, system_.time, pair_sums_.max_overlap, !std::isfinite(kinetic_energy_)};
+    return true;
   }
+  return false;
 }
 
-std::uint64_t SoftSphereEngine::team_steps(std::uint64_t k) {
+std::uint64_t SoftSphereEngine::team_steps(std::uint64_t k, TeamStop& stop) {
   // The steps of one list's life in one parallel region: the threads meet at spin
   // barriers, four a step, in place of starting two regions (a fork and a join each) and
   // one libgomp barrier. The chunks, and so every bit of the result, are those of the
   // ordinary path; thread 0 does what that path does between its regions.
-  const int chunks = settings_.threads;
+  const int chunks = chunks_;
   const double kick = 0.5 * settings_.dt / system_.mass;
   std::uint64_t done = 0;
   bool go_on = true;  // thread 0's word, read by all after the barrier that follows it
+  stop = TeamStop::list_build;
   std::exception_ptr failure;
   std::optional<SpinBarrier> barrier;
   prepare_drift();
   forces_.prepare(system_, neighbors_, law_, kick, k == 1);
 #pragma omp parallel num_threads(chunks)
   {
+#ifdef _OPENMP
     const int team = omp_get_num_threads();
     const int me = omp_get_thread_num();
+#else
+    const int team = 1, me = 0;
+#endif
 #pragma omp single
     barrier.emplace(team);
     for (;;) {
@@ -280,9 +303,13 @@ std::uint64_t SoftSphereEngine::team_steps(std::uint64_t k) {
         try {
           finish_drift();
           pair_sums_ = forces_.sum();
-          end_step();
+          const bool unstable = end_step();
           ++done;
-          go_on = done < k && !instability_.found;
+          stop = unstable         ? TeamStop::unstable
+                 : !driver_folds_ ? TeamStop::driver
+                 : done == k      ? TeamStop::finished
+                                  : TeamStop::list_build;
+          go_on = stop == TeamStop::list_build;
           if (go_on) {
             prepare_drift();
             forces_.prepare(system_, neighbors_, law_, kick, done + 1 == k);
@@ -297,13 +324,15 @@ std::uint64_t SoftSphereEngine::team_steps(std::uint64_t k) {
     }
   }
   if (failure) std::rethrow_exception(failure);
-  if (go_on) finish_drift();  // left at the list check: the step is the caller's to finish
+  // Left at the list check: the step is the caller's to finish. (The driver then hears of
+  // its kicks after the pair loop rather than before the build; it reads no force.)
+  if (go_on) finish_drift();
   return done;
 }
 
 void SoftSphereEngine::half_kick_and_drift() {
   prepare_drift();
-  for_each_chunk(system_.particles.size(), settings_.threads,
+  for_each_chunk(system_.particles.size(), chunks_,
                  [&](std::size_t /*begin*/, std::size_t /*end*/, int k) { drift_chunk(k); });
   finish_drift();
 }
@@ -325,8 +354,8 @@ void SoftSphereEngine::prepare_drift() {
 
 void SoftSphereEngine::drift_chunk(int chunk) {
   auto& p = system_.particles;
-  const std::size_t begin = chunk_edge(p.size(), settings_.threads, chunk);
-  const std::size_t end = chunk_edge(p.size(), settings_.threads, chunk + 1);
+  const std::size_t begin = chunk_edge(p.size(), chunks_, chunk);
+  const std::size_t end = chunk_edge(p.size(), chunks_, chunk + 1);
   const double h = 0.5 * settings_.dt / system_.mass;
   const VelocityArrays v{p.vx.data(), p.vy.data(), p.vz.data()};
   const ForceArrays f{p.fx.data(), p.fy.data(), p.fz.data()};
@@ -396,6 +425,7 @@ void SoftSphereEngine::drive() {
   }
   synchronize();
   driver_.apply(system_, settings_.dt, kinetic_energy_);
+  driver_folds_ = false;
 }
 
 void SoftSphereEngine::synchronize() {

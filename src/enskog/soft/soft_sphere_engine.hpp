@@ -31,6 +31,10 @@ struct SoftEngineSettings {
   // advance() stops at the first step whose largest overlap exceeds this (length units)
   // or whose kinetic energy is not finite: instability() then says when and why.
   double max_overlap = std::numeric_limits<double>::infinity();
+  // On two or more threads, run the steps in one team that meets at spin barriers (when
+  // there is a core per thread, no shear and a driver that only rescales or adds kicks);
+  // false: a parallel region per loop, as on one thread. The same bits either way.
+  bool team = true;
 };
 
 // The step where a run went unstable: an overlap beyond SoftEngineSettings::max_overlap,
@@ -66,10 +70,13 @@ class SoftSphereEngine {
  private:
   // The steps on two or more threads, up to k of them, in one team; returns how many it
   // finished. It stops early after an unstable step, or after the drift of a step whose
-  // list must be rebuilt (that step is then the caller's to finish: after_drift).
-  std::uint64_t team_steps(std::uint64_t k);
-  void after_drift(bool with_stress);         // the rest of a step: list, forces, driver
-  void end_step();                            // energy, driver, clock, stability check
+  // list must be rebuilt (that step is then the caller's to finish: after_drift), or after
+  // a step whose driver acted on synchronised velocities; `stop` says which.
+  enum class TeamStop { finished, unstable, list_build, driver };
+  std::uint64_t team_steps(std::uint64_t k, TeamStop& stop);
+  [[nodiscard]] bool team_usable() const;
+  bool after_drift(bool with_stress);         // the rest of a step: list, forces, driver; true if unstable
+  bool end_step();                            // energy, driver, clock, stability check; true if unstable
   void half_kick_and_drift();                 // also finishes a pending kick and scale
   void prepare_drift();                       // the drift's factors, from what is pending
   void drift_chunk(int chunk);                // the drift of one chunk of the particles
@@ -101,6 +108,8 @@ class SoftSphereEngine {
   double drift_limit_ = 0.0;                      // ... and the displacement that calls for a list build
   std::vector<double> chunk_moved2_;              // one per thread: the farthest squared, of its particles
   std::vector<double> chunk_work_;                // one per thread: sum of v . dv of the kicks it added
+  int chunks_;                                    // the particles' chunks: one per thread asked for
+  bool driver_folds_ = true;                      // the driver has only rescaled or kicked so far
   std::uint64_t steps_ = 0;
 };
 
