@@ -1,12 +1,14 @@
 // The soft-sphere engine on several threads runs its steps in one team that meets at spin
 // barriers and leaves the team when the list must be rebuilt or a step is unstable
-// (SoftSphereEngine::team_steps). It must follow the one-thread trajectory through the
-// list builds (the forces differ only in the order of the additions across the chunks'
-// edges) and stop where one thread stops.
+// (SoftSphereEngine::team_steps). It must give the bits of the ordinary path (a region
+// per loop, SoftEngineSettings::team = false), follow the one-thread trajectory through
+// the list builds (the forces differ only in the order of the additions across the
+// chunks' edges) and stop where one thread stops.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
+#include <thread>
 #include <utility>
 #include <vector>
 
@@ -73,6 +75,10 @@ RunEnd run(int threads, int calls, std::uint64_t steps, double max_overlap = 1.0
   return run(Options{threads, calls, steps, max_overlap});
 }
 
+// The team runs only with a core for each thread: on one core both runs of a comparison
+// would take the ordinary path.
+bool team_can_run() { return std::thread::hardware_concurrency() >= 2; }
+
 double largest_difference(const std::vector<double>& a, const std::vector<double>& b) {
   double worst = 0.0;
   for (std::size_t i = 0; i < a.size(); ++i) worst = std::max(worst, std::abs(a[i] - b[i]));
@@ -99,6 +105,7 @@ TEST(SoftEngineThreads, TeamsFollowTheOneThreadTrajectory) {
 // last step's stress sums, for steps split into calls (each ending synchronised), and for
 // kicks whose tuning follows the drift's energy account.
 TEST(SoftEngineThreads, TheTeamGivesTheBitsOfTheOrdinaryPath) {
+  if (!team_can_run()) GTEST_SKIP() << "one core: no team to compare";
   for (const bool kicks : {false, true}) {
     for (const auto [calls, steps] : {std::pair{1, 1500}, std::pair{3, 400}, std::pair{200, 3}}) {
       Options o{2, calls, static_cast<std::uint64_t>(steps)};
@@ -121,6 +128,7 @@ TEST(SoftEngineThreads, TheTeamGivesTheBitsOfTheOrdinaryPath) {
 // the overlap is just above the largest overlap before the second build, so the first
 // step beyond it comes later.
 TEST(SoftEngineThreads, AnUnstableStepAfterListBuildsStopsTheTeamAsTheOrdinaryPath) {
+  if (!team_can_run()) GTEST_SKIP() << "one core: no team to compare";
   double before_second_build = 0.0;
   {
     System s = dense_gas();

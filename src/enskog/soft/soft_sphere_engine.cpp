@@ -205,9 +205,9 @@ SoftSphereEngine::SoftSphereEngine(System& system, const NormalContactLaw& law, 
       driver_(driver),
       neighbors_(law.range(), settings.skin, settings.sort_by_cell, settings.threads),
       forces_(settings.threads),
-      chunk_moved2_(static_cast<std::size_t>(std::max(settings.threads, 1)), 0.0),
-      chunk_work_(chunk_moved2_.size(), 0.0),
-      chunks_(std::max(settings.threads, 1)) {
+      chunks_(std::max(settings.threads, 1)),
+      chunk_moved2_(static_cast<std::size_t>(chunks_), 0.0),
+      chunk_work_(chunk_moved2_.size(), 0.0) {
   vector_kernels();  // ENSKOG_SIMD is read (and a bad value thrown) here, not inside a threaded loop
   neighbors_.build(system_);
   compute_forces(true);
@@ -270,7 +270,6 @@ std::uint64_t SoftSphereEngine::team_steps(std::uint64_t k, TeamStop& stop) {
   // barriers, four a step, in place of starting two regions (a fork and a join each) and
   // one libgomp barrier. The chunks, and so every bit of the result, are those of the
   // ordinary path; thread 0 does what that path does between its regions.
-  const int chunks = chunks_;
   const double kick = 0.5 * settings_.dt / system_.mass;
   std::uint64_t done = 0;
   bool go_on = true;  // thread 0's word, read by all after the barrier that follows it
@@ -279,7 +278,7 @@ std::uint64_t SoftSphereEngine::team_steps(std::uint64_t k, TeamStop& stop) {
   std::optional<SpinBarrier> barrier;
   prepare_drift();
   forces_.prepare(system_, neighbors_, law_, kick, k == 1);
-#pragma omp parallel num_threads(chunks)
+#pragma omp parallel num_threads(chunks_)
   {
 #ifdef _OPENMP
     const int team = omp_get_num_threads();
@@ -290,14 +289,14 @@ std::uint64_t SoftSphereEngine::team_steps(std::uint64_t k, TeamStop& stop) {
 #pragma omp single
     barrier.emplace(team);
     for (;;) {
-      for (int c = me; c < chunks; c += team) drift_chunk(c);
+      for (int c = me; c < chunks_; c += team) drift_chunk(c);
       barrier->wait();
       double farthest2 = 0.0;
       if (rebuild_due(farthest2)) break;  // the same answer on every thread
       const std::size_t bands = neighbors_.bands_in_reach(std::sqrt(farthest2), system_.box);
-      for (int c = me; c < chunks; c += team) forces_.pairs(c, bands);
+      for (int c = me; c < chunks_; c += team) forces_.pairs(c, bands);
       barrier->wait();
-      for (int c = me; c < chunks; c += team) forces_.deferred(c);
+      for (int c = me; c < chunks_; c += team) forces_.deferred(c);
       barrier->wait();
       if (me == 0) {
         try {

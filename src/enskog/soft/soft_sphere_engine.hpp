@@ -106,9 +106,9 @@ class SoftSphereEngine {
   double drift_hp_ = 0.0, drift_scale_ = 1.0;     // this step's drift: v = s (v + hp F) + kicks + h F
   const VelocityKicks* drift_kicks_ = nullptr;    // ... with these kicks
   double drift_limit_ = 0.0;                      // ... and the displacement that calls for a list build
-  std::vector<double> chunk_moved2_;              // one per thread: the farthest squared, of its particles
-  std::vector<double> chunk_work_;                // one per thread: sum of v . dv of the kicks it added
   int chunks_;                                    // the particles' chunks: one per thread asked for
+  std::vector<double> chunk_moved2_;              // one per chunk: the farthest squared, of its particles
+  std::vector<double> chunk_work_;                // one per chunk: sum of v . dv of the kicks it added
   bool driver_folds_ = true;                      // the driver has only rescaled or kicked so far
   std::uint64_t steps_ = 0;
 };
