@@ -3,6 +3,7 @@
 // solid); with SHEAR = G > 0 in a Lees-Edwards box sheared at G from the streaming profile
 // (its viscous heating taken out every 5 time units, in both boxes alike).
 // usage: enskog_edmd_bench N PHI [COLLISIONS] [SKIN] [CELL_REACH] [SHEAR] [SHEAR_MARGIN]
+// SKIN "default" (or left out): the skin `enskog run` takes at this phi (hard_default_skin).
 // Prints: N phi skin collisions seconds collisions_per_second neighbours
 //         list_rebuilds_per_collision stale_events_per_collision
 // bench/edmd_speed.sh runs the four benchmark points with it.
@@ -11,7 +12,9 @@
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
+#include <string>
 
+#include "enskog/config/run_config.hpp"
 #include "enskog/hard/hard_sphere_engine.hpp"
 #include "enskog/init/initial_state.hpp"
 
@@ -25,7 +28,7 @@ int main(int argc, char** argv) {
   const double phi = std::atof(argv[2]);
   const double target = argc > 3 ? std::atof(argv[3]) : 2.0e7;
   HardEngineSettings settings;
-  if (argc > 4) settings.skin = std::atof(argv[4]);
+  settings.skin = argc > 4 && std::string(argv[4]) != "default" ? std::atof(argv[4]) : hard_default_skin(phi);
   if (argc > 5) settings.cell_reach = std::atoi(argv[5]);
   if (argc > 7) settings.shear_margin = std::atof(argv[7]);
   System system = make_positions("fcc", n, phi, 2.0, 1);

@@ -33,9 +33,11 @@ source "$here/pin_cpu.sh"
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 
-# N phi skin(enskog, the fastest measured at each point) T1 collisions-per-particle-per-time-unit
-# (theirs: d = 1, m = 1, kT = 1; their shell stays at its default, 1.5 diameters)
-points=("500 0.3 2.0 4 5.05" "500 0.45 1.4 1.5 14.2" "32000 0.3 1.4 4 5.05" "32000 0.45 1.0 1.5 14.2")
+# N phi T1 collisions-per-particle-per-time-unit (theirs: d = 1, m = 1, kT = 1). enskog
+# runs at the skin `enskog run` takes by default (hard_default_skin), their shell stays at
+# its default, 1.5 diameters (their rate at N = 32000 was within 1 % of it from 1.5 to 1.8
+# at phi = 0.3 and lower at 1.3 and 1.7 at 0.45, AMD EPYC, 2026-12-22).
+points=("500 0.3 4 5.05" "500 0.45 1.5 14.2" "32000 0.3 4 5.05" "32000 0.45 1.5 14.2")
 
 # Compiles their code for one point and end time; prints the binary's path.
 build_theirs() {
@@ -70,13 +72,13 @@ run_theirs() {
 
 printf "%6s %5s %14s %14s %7s %13s\n" N phi enskog/s smallenburg/s ratio median_ratio
 for point in "${points[@]}"; do
-  read -r n phi skin t1 per_time <<<"$point"
+  read -r n phi t1 per_time <<<"$point"
   t2=$(awk -v t1="$t1" -v c="$collisions" -v n="$n" -v r="$per_time" 'BEGIN { printf "%.6g", t1 + c / (n * r) }')
   short=$(build_theirs "$n" "$phi" "$t1")
   long=$(build_theirs "$n" "$phi" "$t2")
   ours_all=() theirs_all=()
   for ((r = 0; r < repeats; r++)); do
-    ours_all+=("$(${pin[@]+"${pin[@]}"} "$bench" "$n" "$phi" "$collisions" "$skin" | awk '{ print $6 }')")
+    ours_all+=("$(${pin[@]+"${pin[@]}"} "$bench" "$n" "$phi" "$collisions" default | awk '{ print $6 }')")
     read -r c1 w1 <<<"$(run_theirs "$short")"
     read -r c2 w2 <<<"$(run_theirs "$long")"
     theirs_all+=("$(awk -v c1="$c1" -v c2="$c2" -v w1="$w1" -v w2="$w2" 'BEGIN { printf "%.6g", (c2 - c1) / (w2 - w1) }')")
