@@ -2,10 +2,12 @@
 // the event calendar (hard/event_calendar.hpp) against a brute-force minimum.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <limits>
 #include <random>
+#include <utility>
 #include <vector>
 
 #include "enskog/core/rng.hpp"
@@ -273,6 +275,31 @@ TEST(EventCalendar, FollowsAnEngineLikeSequenceOverManyTurnsOfTheRing) {
       calendar.set(other, times[other] = draw());
     }
   }
+}
+
+// Large systems fill buckets with hundreds of entries, which are dealt into sub-buckets
+// and put in order there: every event comes out in the order of (time, index), ties and
+// times a hair apart included, against a full sort of the same entries.
+TEST(EventCalendar, TakesLargeBucketsInTheOrderOfTimeThenIndex) {
+  auto rng = make_rng(19, RngStream::driver);
+  const std::size_t n = 40000;
+  EventCalendar<> calendar(n);
+  std::vector<std::pair<double, std::size_t>> order(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::uint32_t kind = rng(3);
+    const double coarse = 1.0 + 0.001 * static_cast<double>(rng(4000));  // many ties
+    const double t = kind == 0 ? coarse : kind == 1 ? std::nextafter(coarse, 10.0) : 1.0 + 4.0 * uniform01(rng);
+    calendar.set(i, t);
+    order[i] = {t, i};
+  }
+  std::sort(order.begin(), order.end());
+  for (std::size_t k = 0; k < n; ++k) {
+    const auto next = calendar.upcoming();
+    ASSERT_EQ(next.particle, order[k].second) << "event " << k;
+    ASSERT_EQ(next.time, order[k].first);
+    calendar.set(next.particle, never);
+  }
+  EXPECT_EQ(calendar.upcoming().time, never);
 }
 
 }  // namespace

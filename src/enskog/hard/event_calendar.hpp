@@ -189,8 +189,48 @@ class EventCalendar {
       const double time = slots_[i].time;
       if (bucket_of(time) == here) run_.push_back(Entry{time, i});
     }
-    std::sort(run_.begin(), run_.end(), Earlier{});
+    sort_run(here);
     b.clear();
+  }
+
+  // Sorts run_, the entries of bucket `here`, by time and index. A comparison sort of a
+  // few hundred entries mispredicts about half its comparisons (std::sort was 8 % of the
+  // engine at N = 32000, phi = 0.45); instead the entries are dealt into sub-buckets of
+  // their time, about two for each entry, in order (a counting sort, no comparisons), and
+  // an insertion sort puts the few that share a sub-bucket in order. The sub-bucket is a
+  // non-decreasing function of the time, so the dealt entries are nearly in order; the
+  // insertion sort makes the order exact whatever the dealing. Many entries in one
+  // sub-bucket (equal times, say) would make it slow: those buckets take std::sort.
+  void sort_run(double here) {
+    const std::size_t n = run_.size();
+    if (n > 16) {
+      std::size_t bins = 32;
+      while (bins < 2 * n) bins *= 2;
+      const auto scale = static_cast<double>(bins);
+      sub_.resize(n);
+      sub_count_.assign(bins + 1, 0);
+      for (std::size_t k = 0; k < n; ++k) {
+        // (t - origin) / width lies in [here, here + 1): the difference is exact.
+        const double f = ((run_[k].time - origin_) * per_width_ - here) * scale;
+        const auto s = static_cast<std::uint32_t>(std::clamp(f, 0.0, scale - 1.0));
+        sub_[k] = s;
+        ++sub_count_[s + 1];
+      }
+      if (*std::max_element(sub_count_.begin(), sub_count_.end()) > 16) {
+        std::sort(run_.begin(), run_.end(), Earlier{});
+        return;
+      }
+      for (std::size_t s = 1; s <= bins; ++s) sub_count_[s] += sub_count_[s - 1];
+      dealt_.resize(n);
+      for (std::size_t k = 0; k < n; ++k) dealt_[sub_count_[sub_[k]]++] = run_[k];
+      run_.swap(dealt_);
+    }
+    for (std::size_t k = 1; k < n; ++k) {
+      const Entry e = run_[k];
+      std::size_t at = k;
+      for (; at > 0 && earlier(e, run_[at - 1]); --at) run_[at] = run_[at - 1];
+      run_[at] = e;
+    }
   }
 
   // Files every particle's event afresh from its slot, with buckets of the given width (0:
@@ -233,8 +273,10 @@ class EventCalendar {
     double time;
     [[no_unique_address]] Payload payload;
   };
-  std::vector<Slot> slots_;  // each particle's pending time and payload
-  std::vector<Entry> run_;   // the current bucket's entries, sorted; run_at_ is the next
+  std::vector<Slot> slots_;                     // each particle's pending time and payload
+  std::vector<Entry> run_;                      // the current bucket's entries, sorted; run_at_ is the next
+  std::vector<Entry> dealt_;                    // scratch of sort_run: the entries dealt into sub-buckets,
+  std::vector<std::uint32_t> sub_, sub_count_;  // each entry's sub-bucket, where each begins
   std::size_t run_at_ = 0;
   std::vector<Entry> heap_;  // entries filed into the current bucket after it was sorted
   Entry top_{never_time(), 0};
