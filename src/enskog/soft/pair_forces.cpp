@@ -30,6 +30,23 @@ double kicked_speed2_of(const Particles& p, std::size_t i, double kick) {
   return a * a + b * b + c * c;
 }
 
+// f + a b, rounded once where the CPU has fused multiply-adds (the build's -march): every
+// pair's force is added so, whether its partner is in the block or deferred, instead of
+// as the compiler would contract each expression (which depends on the code around it).
+inline double add_product(double f, double a, double b) {
+#if defined(__FMA__)
+  return std::fma(a, b, f);
+#else
+  return f + a * b;
+#endif
+}
+
+// Out of the loop, so that its code and the registers it needs stay out of the loop's way.
+[[gnu::noinline, gnu::cold]] void defer(std::vector<DeferredForce>& deferred, std::uint32_t j, double scale, double dx,
+                                        double dy, double dz) {
+  deferred.push_back({j, scale, dx, dy, dz});
+}
+
 // Rows [begin, end) of the list's first `bands` bands (the others hold no pair in range),
 // walked as one flat run of pairs: a loop over rows pays for every row's branch, which is
 // most of the time of a dilute gas (under one pair a row). A plain function with its
@@ -40,8 +57,10 @@ double kicked_speed2_of(const Particles& p, std::size_t i, double kick) {
 // branches a pair in a cohesive gas). Each pair's force goes straight to f[i] and f[j] (a
 // running sum per row would cost a branch at every change of row, which in a band comes
 // every pair or two). The order of additions is that of the band view whatever `bands`
-// is, so leaving out bands out of reach changes no bit.
-template <bool Stress>
+// is, so leaving out bands out of reach changes no bit. Defers: whether a partner may lie
+// in a later block; the last block's loop then has no branch for it, nor the code of a
+// deferral (its registers spilled: a dense cohesive gas ran 1.2 times faster without).
+template <bool Stress, bool Defers>
 PairSums pair_block(Particles& p, const VerletList& list, const std::size_t bands, const NormalContactLaw law,
                     const std::array<Vec3, 27> shifts, const std::array<double, 27> vx_shifts, const double range2,
                     const double kick, const std::size_t begin, const std::size_t end,
@@ -96,15 +115,15 @@ PairSums pair_block(Particles& p, const VerletList& list, const std::size_t band
       if constexpr (Stress) sums.stress_cohesive.add_outer(f.cohesive * inv_r, dx, dy, dz);
       if constexpr (Stress) sums.potential += law.potential(r);
       const double scale = (f.contact + f.cohesive) * inv_r;
-      fx[i] += scale * dx;
-      fy[i] += scale * dy;
-      fz[i] += scale * dz;
-      if (j < end) {  // j > i always (half list): in this block or a later one
-        fx[j] -= scale * dx;
-        fy[j] -= scale * dy;
-        fz[j] -= scale * dz;
+      fx[i] = add_product(fx[i], scale, dx);
+      fy[i] = add_product(fy[i], scale, dy);
+      fz[i] = add_product(fz[i], scale, dz);
+      if (!Defers || j < end) {  // j > i always (half list): in this block or a later one
+        fx[j] = add_product(fx[j], -scale, dx);
+        fy[j] = add_product(fy[j], -scale, dy);
+        fz[j] = add_product(fz[j], -scale, dz);
       } else {
-        deferred.push_back({j, scale * dx, scale * dy, scale * dz});
+        defer(deferred, j, scale, dx, dy, dz);
       }
     }
   }
@@ -163,10 +182,14 @@ void PairForces::pairs(int chunk, std::size_t bands) {
   const Job& j = job_;
   const std::size_t begin = chunk_begin(chunk);
   const std::size_t end = chunk_begin(chunk + 1);
-  partial_[k] = j.with_stress ? pair_block<true>(j.system->particles, *j.list, bands, *j.law, j.shifts, j.vx_shifts,
-                                                 j.range2, j.kick, begin, end, deferred_[k])
-                              : pair_block<false>(j.system->particles, *j.list, bands, *j.law, j.shifts, j.vx_shifts,
-                                                  j.range2, j.kick, begin, end, deferred_[k]);
+  // The last block (and a lone one) has no later block to defer to.
+  const bool defers = end < j.system->particles.size();
+  const auto run = [&]<bool Stress, bool Defers>() {
+    return pair_block<Stress, Defers>(j.system->particles, *j.list, bands, *j.law, j.shifts, j.vx_shifts, j.range2,
+                                      j.kick, begin, end, deferred_[k]);
+  };
+  partial_[k] = j.with_stress ? (defers ? run.operator()<true, true>() : run.operator()<true, false>())
+                              : (defers ? run.operator()<false, true>() : run.operator()<false, false>());
 }
 
 // Each owner adds the forces deferred to its block, in thread order, and corrects the
@@ -181,9 +204,9 @@ void PairForces::deferred(int chunk) {
     for (const DeferredForce& d : buffer) {
       if (d.j < begin || d.j >= end) continue;
       speed2 -= kicked_speed2_of(p, d.j, kick);
-      p.fx[d.j] -= d.fx;
-      p.fy[d.j] -= d.fy;
-      p.fz[d.j] -= d.fz;
+      p.fx[d.j] = add_product(p.fx[d.j], -d.scale, d.dx);
+      p.fy[d.j] = add_product(p.fy[d.j], -d.scale, d.dy);
+      p.fz[d.j] = add_product(p.fz[d.j], -d.scale, d.dz);
       speed2 += kicked_speed2_of(p, d.j, kick);
     }
   }

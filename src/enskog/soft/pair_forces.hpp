@@ -22,10 +22,11 @@
 
 namespace enskog {
 
-// A force on j found by the owner of i, for j's owner to add.
+// A force on j found by the owner of i, for j's owner to add: -scale (dx, dy, dz), worked
+// out there as the owner of j does for the pairs of its own block (the same roundings).
 struct DeferredForce {
   std::uint32_t j;
-  double fx, fy, fz;  // to be subtracted from j's force
+  double scale, dx, dy, dz;
 };
 
 class PairForces {
