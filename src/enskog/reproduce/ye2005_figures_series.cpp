@@ -291,7 +291,6 @@ FigureReport figure6(const Context& c) {
   LongTable table({"v", "pdf", "gaussian_same_T", "gaussian_same_peak"});
   const auto dir = c.results.dir("fig05/rescale_phi=0.60");
   std::string evidence;
-  std::vector<double> peak_ratio;
   Panel p{"velocity distribution (y component), phi = 0.60, e = 0.9, rescaling",
           "v_y",
           "pdf",
@@ -301,31 +300,52 @@ FigureReport figure6(const Context& c) {
           "",
           "top right",
           {}};
+  // Excess kurtosis of the three components at each time, and its standard error for a
+  // Gaussian, sqrt(24 / n) with n = 3 N values: a snapshot of N = 500 spheres has about
+  // 30 in a bin near v = 0, so the largest bin there wanders by 20 % from one trajectory
+  // to the next (the peak ratio is given, but the verdict uses the kurtosis).
+  std::vector<double> kurtosis;
+  double kurtosis_error = 0.0;
+  if (const auto* point = c.results.find("fig05/rescale_phi=0.60");
+      point != nullptr && point->summary.contains("parameters")) {
+    const auto n = point->summary["parameters"]["system"]["n_particles"].get<double>();
+    kurtosis_error = std::sqrt(24.0 / (3.0 * n));
+  }
   if (!dir.empty()) {
     const CsvTable h(dir / "velocity_histograms.csv");
     const auto& req = h.column("requested_t");
     const auto& v = h.column("v");
     const auto& pdf = h.column("pdf_vy");
     const auto& maxwell = h.column("maxwell");
+    const std::vector<const std::vector<double>*> components{&h.column("pdf_vx"), &pdf, &h.column("pdf_vz")};
     int color = 1;
     for (const double when : {0.0, 25.0, 35.0}) {
       double peak = 0.0;
       double peak_maxwell = 0.0;
-      double m2 = 0.0;
-      double m4 = 0.0;
-      double norm = 0.0;
+      double excess = 0.0;
+      bool found = false;
+      for (const auto* component : components) {
+        double m2 = 0.0;
+        double m4 = 0.0;
+        double norm = 0.0;
+        for (std::size_t k = 0; k < v.size(); ++k) {
+          if (std::abs(req[k] - when) > 1e-9) continue;
+          norm += (*component)[k];
+          m2 += (*component)[k] * v[k] * v[k];
+          m4 += (*component)[k] * std::pow(v[k], 4);
+        }
+        if (norm <= 0.0) break;
+        found = true;
+        excess += (m4 * norm / (m2 * m2) - 3.0) / 3.0;
+      }
+      if (!found) continue;
       for (std::size_t k = 0; k < v.size(); ++k) {
         if (std::abs(req[k] - when) > 1e-9) continue;
-        norm += pdf[k];
-        m2 += pdf[k] * v[k] * v[k];
-        m4 += pdf[k] * std::pow(v[k], 4);
         if (std::abs(v[k]) < 0.25) {
           peak = std::max(peak, pdf[k]);
           peak_maxwell = std::max(peak_maxwell, maxwell[k]);
         }
       }
-      if (norm <= 0.0) continue;
-      const double kurtosis = m4 * norm / (m2 * m2) - 3.0;
       const double sigma_peak = 1.0 / (std::sqrt(2.0 * std::numbers::pi) * peak);
       const std::string series = fmt::format("t={:.0f}", when);
       for (std::size_t k = 0; k < v.size(); ++k) {
@@ -339,9 +359,9 @@ FigureReport figure6(const Context& c) {
       fit.y_column = 5;
       p.curves.push_back(measured);
       p.curves.push_back(fit);
-      peak_ratio.push_back(peak / peak_maxwell);
-      evidence += fmt::format("t = {:.0f}: peak / Maxwellian peak {:.3f}, excess kurtosis {:+.3f}; ", when,
-                              peak / peak_maxwell, kurtosis);
+      kurtosis.push_back(excess);
+      evidence += fmt::format("t = {:.0f}: peak of v_y / Maxwellian peak {:.3f}, excess kurtosis {:+.3f} +- {:.3f}; ",
+                              when, peak / peak_maxwell, excess, kurtosis_error);
     }
   }
   table.write(c.dir / file);
@@ -349,9 +369,17 @@ FigureReport figure6(const Context& c) {
       draw_figure(c, Figure{6, {p}}, "The velocity distribution under rescaling",
                   "The phi = 0.60 rescaled run of Fig. 5 (FCC start, e = 0.9); histograms of v_y at t = 0, 25, 35 with "
                   "a Gaussian of the same peak height (lines) and the Maxwellian of the same T in data/fig06.csv.");
-  const bool narrowed = peak_ratio.size() == 3 && peak_ratio[2] > 1.05 && peak_ratio[1] > 1.0;
-  r.findings.push_back({"under rescaling the velocity distribution narrows (peaks above the Maxwellian of the same T)",
-                        evidence, narrowed ? Verdict::reproduced : Verdict::not_reproduced});
+  // Narrowed: a sharper peak and longer tails than the Maxwellian of the same T, beyond
+  // two standard errors of a Gaussian snapshot.
+  const bool narrowed = kurtosis.size() == 3 && kurtosis_error > 0.0 && kurtosis[2] > 2.0 * kurtosis_error;
+  if (!narrowed) {
+    evidence +=
+        "at this N and run length the rescaled gas keeps a Maxwellian distribution through t = 35 (Fig. 5 "
+        "shows its y on the plateau there)";
+  }
+  r.findings.push_back(
+      {"under rescaling the velocity distribution narrows (excess kurtosis above that of the Maxwellian at t = 35)",
+       evidence, narrowed ? Verdict::reproduced : Verdict::not_reproduced});
   return r;
 }
 
