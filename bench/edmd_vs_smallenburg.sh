@@ -34,9 +34,9 @@ work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 
 # N phi T1 collisions-per-particle-per-time-unit (theirs: d = 1, m = 1, kT = 1). enskog
-# runs at the skin `enskog run` takes by default (hard_default_skin), their shell stays at
-# its default, 1.5 diameters (their rate at N = 32000 was within 1 % of it from 1.5 to 1.8
-# at phi = 0.3 and lower at 1.3 and 1.7 at 0.45, AMD EPYC, 2026-12-22).
+# runs at the skin `enskog run` takes by default (hard_default_skin); their shell stays at
+# its default of 1.5 diameters, which was their fastest within 1 % at N = 32000 (shells
+# 1.3 to 1.8 tried at phi = 0.3, and 1.3, 1.5, 1.7 at 0.45; AMD EPYC, 2026-12-22).
 points=("500 0.3 4 5.05" "500 0.45 1.5 14.2" "32000 0.3 4 5.05" "32000 0.45 1.5 14.2")
 
 # Compiles their code for one point and end time; prints the binary's path.

@@ -6,8 +6,8 @@
 // (theory::collisional_dissipation_rate, checked against Haff's cooling time of
 // reference/haff.csv in the unit label). The rate counts the collisions of Enskog's theory
 // with Maxwellian speeds, and the measured collision rate and normal speeds of a dense
-// driven gas each fall a little short of that: the limit is 6 % of the theory for that
-// shortfall, plus three standard errors of the run's mean for its noise. Measured on
+// driven gas each fall a little short of that: the rate may fall short by 6 % of the
+// theory, and exceed it by nothing, each plus three standard errors of the run's mean. Measured on
 // these runs (AMD EPYC, seed 3): 0.959 (hard) and 0.944 (soft) of the theory, with
 // standard errors of 0.4 % and 0.9 %; the soft run gave 0.938 once the pair loop's
 // force additions were rounded as fused multiply-adds (the same physics, other last
@@ -59,8 +59,10 @@ void expect_dissipation_near_theory(const nlohmann::json& s) {
   const auto& rate = s["dissipation_rate"];
   const double theory = rate["theory"];
   EXPECT_LT(stderr_of(rate), 0.02 * theory);
-  EXPECT_NEAR(mean(rate), theory, 0.06 * theory + 3.0 * stderr_of(rate))
+  // One-sided: the theory counts more collisions than a dense driven gas has, not fewer.
+  EXPECT_GT(mean(rate), (1.0 - 0.06) * theory - 3.0 * stderr_of(rate))
       << "measured " << mean(rate) << " +- " << stderr_of(rate);
+  EXPECT_LT(mean(rate), theory + 3.0 * stderr_of(rate)) << "measured " << mean(rate) << " +- " << stderr_of(rate);
 }
 
 TEST(PressureTensor, HardSpheresAreIsotropicAndDissipateAsKineticTheory) {

@@ -216,7 +216,8 @@ TEST_F(QuickReproduction, Figs5And7RescalingLeavesThePlateauRandomAccelerationHo
     EXPECT_LT(std::abs(driven - elastic), 0.03 + 2.0 * std::hypot(err_driven, err_elastic)) << "phi = " << phi;
   }
   // Fig 6: after many collisions the distribution is Gaussian (t = 25): the excess
-  // kurtosis of the v_y snapshot within four of its standard errors, sqrt(24 / N), of 0.
+  // kurtosis of the v_y snapshot within four of its standard errors, sqrt(24 / N), of 0
+  // (a weak check: the start is Maxwellian too).
   // (The narrowing the paper sees by t = 35 is the report's to judge: in this run y is
   // still on its plateau there; the largest bin near v = 0, which this test once
   // compared with the Maxwellian, wanders by 20 % between trajectories.)
@@ -234,6 +235,28 @@ TEST_F(QuickReproduction, Figs5And7RescalingLeavesThePlateauRandomAccelerationHo
   }
   ASSERT_GT(norm, 0.0);
   EXPECT_LT(std::abs(m4 * norm / (m2 * m2) - 3.0), 4.0 * std::sqrt(24.0 / n));
+  // And the report's Fig 6 verdict is what the run's own histograms say: narrowed when
+  // the three components' mean excess kurtosis at t = 35 exceeds two standard errors.
+  auto snapshots = read_series(dir_ / "runs" / "points" / "fig05" / "rescale_phi=0.60" / "velocity_histograms.csv");
+  double excess = 0.0;
+  for (const std::size_t column : {3, 4, 5}) {  // rows: t, T, v, pdf_vx, pdf_vy, pdf_vz, maxwell
+    double mass = 0.0;
+    double s2 = 0.0;
+    double s4 = 0.0;
+    for (const auto& r : snapshots["35"]) {
+      mass += r[column];
+      s2 += r[column] * r[2] * r[2];
+      s4 += r[column] * std::pow(r[2], 4);
+    }
+    ASSERT_GT(mass, 0.0) << column;
+    excess += (s4 * mass / (s2 * s2) - 3.0) / 3.0;
+  }
+  const bool narrowed = excess > 2.0 * std::sqrt(24.0 / (3.0 * n));
+  const std::string report = read(dir_ / "report.md");
+  const auto row = report.find("the velocity distribution narrows");
+  ASSERT_NE(row, std::string::npos);
+  const std::string line = report.substr(row, report.find('\n', row) - row);
+  EXPECT_NE(line.find(narrowed ? "| reproduced |" : "| not reproduced |"), std::string::npos) << excess << ": " << line;
 }
 
 TEST_F(QuickReproduction, Figs8And9SoftSpringsStayBelowStiffOnesReachHardSpheres) {

@@ -196,7 +196,7 @@ class EventCalendar {
   // Sorts run_, the entries of bucket `here`, by time and index. A comparison sort of a
   // few hundred entries mispredicts about half its comparisons (std::sort was 8 % of the
   // engine at N = 32000, phi = 0.45); instead the entries are dealt into sub-buckets of
-  // their time, about two for each entry, in order (a counting sort, no comparisons), and
+  // their time, two to four for each entry, in order (a counting sort, no comparisons), and
   // an insertion sort puts the few that share a sub-bucket in order. The sub-bucket is a
   // non-decreasing function of the time, so the dealt entries are nearly in order; the
   // insertion sort makes the order exact whatever the dealing. Many entries in one
@@ -210,7 +210,10 @@ class EventCalendar {
       sub_.resize(n);
       sub_count_.assign(bins + 1, 0);
       for (std::size_t k = 0; k < n; ++k) {
-        // (t - origin) / width lies in [here, here + 1): the difference is exact.
+        // (t - origin) / width lies in [here, here + 1) as the bucket was chosen; the
+        // compiler may fuse this product and difference, which puts f a hair outside
+        // [0, scale) at the edges: the clamp keeps the index in range, and the index
+        // stays a non-decreasing function of t either way.
         const double f = ((run_[k].time - origin_) * per_width_ - here) * scale;
         const auto s = static_cast<std::uint32_t>(std::clamp(f, 0.0, scale - 1.0));
         sub_[k] = s;

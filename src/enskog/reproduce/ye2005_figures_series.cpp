@@ -323,7 +323,7 @@ FigureReport figure6(const Context& c) {
       double peak = 0.0;
       double peak_maxwell = 0.0;
       double excess = 0.0;
-      bool found = false;
+      int found = 0;  // components with a histogram at this time
       for (const auto* component : components) {
         double m2 = 0.0;
         double m4 = 0.0;
@@ -335,10 +335,10 @@ FigureReport figure6(const Context& c) {
           m4 += (*component)[k] * std::pow(v[k], 4);
         }
         if (norm <= 0.0) break;
-        found = true;
+        ++found;
         excess += (m4 * norm / (m2 * m2) - 3.0) / 3.0;
       }
-      if (!found) continue;
+      if (found < 3) continue;
       for (std::size_t k = 0; k < v.size(); ++k) {
         if (std::abs(req[k] - when) > 1e-9) continue;
         if (std::abs(v[k]) < 0.25) {
@@ -371,11 +371,12 @@ FigureReport figure6(const Context& c) {
                   "a Gaussian of the same peak height (lines) and the Maxwellian of the same T in data/fig06.csv.");
   // Narrowed: a sharper peak and longer tails than the Maxwellian of the same T, beyond
   // two standard errors of a Gaussian snapshot.
-  const bool narrowed = kurtosis.size() == 3 && kurtosis_error > 0.0 && kurtosis[2] > 2.0 * kurtosis_error;
-  if (!narrowed) {
-    evidence +=
-        "at this N and run length the rescaled gas keeps a Maxwellian distribution through t = 35 (Fig. 5 "
-        "shows its y on the plateau there)";
+  const bool complete = kurtosis.size() == 3 && kurtosis_error > 0.0;
+  const bool narrowed = complete && kurtosis[2] > 2.0 * kurtosis_error;
+  if (!complete) {
+    evidence += "the histograms at t = 0, 25 and 35 or the run's N are missing";
+  } else if (std::abs(kurtosis[2]) < 2.0 * kurtosis_error) {
+    evidence += "at this N and run length the distribution at t = 35 is Maxwellian within two standard errors";
   }
   r.findings.push_back(
       {"under rescaling the velocity distribution narrows (excess kurtosis above that of the Maxwellian at t = 35)",

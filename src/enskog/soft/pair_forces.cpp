@@ -30,11 +30,12 @@ double kicked_speed2_of(const Particles& p, std::size_t i, double kick) {
   return a * a + b * b + c * c;
 }
 
-// f + a b, rounded once where the CPU has fused multiply-adds (the build's -march): every
-// pair's force is added so, whether its partner is in the block or deferred, instead of
-// as the compiler would contract each expression (which depends on the code around it).
+// f + a b, rounded once where the target has a fast fused multiply-add (the build's
+// -march on x86-64, most other 64-bit CPUs): every pair's force is added so, whether its
+// partner is in the block or deferred, instead of as the compiler would contract each
+// expression (which depends on the code around it).
 inline double add_product(double f, double a, double b) {
-#if defined(__FMA__)
+#if defined(__FP_FAST_FMA)
   return std::fma(a, b, f);
 #else
   return f + a * b;
