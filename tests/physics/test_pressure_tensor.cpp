@@ -7,11 +7,11 @@
 // reference/haff.csv in the unit label). The rate counts the collisions of Enskog's theory
 // with Maxwellian speeds, and the measured collision rate and normal speeds of a dense
 // driven gas each fall a little short of that: the rate may fall short by 6 % of the
-// theory, and exceed it by nothing, each plus three standard errors of the run's mean. Measured on
-// these runs (AMD EPYC, seed 3): 0.959 (hard) and 0.944 (soft) of the theory, with
-// standard errors of 0.4 % and 0.9 %; the soft run gave 0.938 once the pair loop's
-// force additions were rounded as fused multiply-adds (the same physics, other last
-// bits), 0.7 of a standard error away.
+// theory and exceed it by nothing, each plus three standard errors of the run's mean.
+// Measured on these runs (AMD EPYC, seed 3): 0.959 (hard) and 0.944 (soft) of the
+// theory, with standard errors of 0.4 % and 0.9 %; the soft run gave 0.938 once the pair
+// loop's force additions were rounded as fused multiply-adds (the same physics, other
+// last bits), 0.7 of a standard error away.
 #include <gtest/gtest.h>
 #include <unistd.h>
 

@@ -63,6 +63,20 @@ double window(const std::vector<std::vector<double>>& rows, double t0, double t1
   return n > 0 ? sum / n : NAN;
 }
 
+// The excess kurtosis of a histogram: rows of which column v holds the bin's speed and
+// column pdf its density; NaN for an empty one.
+double excess_kurtosis(const std::vector<std::vector<double>>& rows, std::size_t v, std::size_t pdf) {
+  double norm = 0.0;
+  double m2 = 0.0;
+  double m4 = 0.0;
+  for (const auto& r : rows) {
+    norm += r[pdf];
+    m2 += r[pdf] * r[v] * r[v];
+    m4 += r[pdf] * std::pow(r[v], 4);
+  }
+  return norm > 0.0 ? m4 * norm / (m2 * m2) - 3.0 : NAN;
+}
+
 // The reproduction itself runs once, as the CTest fixture `ye2005_quick`
 // (tests/CMakeLists.txt: a fresh `enskog reproduce ye2005 --quick` into this directory);
 // every test here reads its output.
@@ -217,39 +231,25 @@ TEST_F(QuickReproduction, Figs5And7RescalingLeavesThePlateauRandomAccelerationHo
   }
   // Fig 6: after many collisions the distribution is Gaussian (t = 25): the excess
   // kurtosis of the v_y snapshot within four of its standard errors, sqrt(24 / N), of 0
-  // (a weak check: the start is Maxwellian too).
-  // (The narrowing the paper sees by t = 35 is the report's to judge: in this run y is
-  // still on its plateau there; the largest bin near v = 0, which this test once
-  // compared with the Maxwellian, wanders by 20 % between trajectories.)
+  // (a weak check: the start is Maxwellian too). The narrowing the paper sees by t = 35
+  // is the report's to judge, checked below against the run's histograms: in this run y
+  // is still on its plateau there, and the largest bin near v = 0, which this test once
+  // compared with the Maxwellian, wanders by 20 % between trajectories.
   auto hist = read_series(dir_ / "data" / "fig06.csv");
   const auto point =
       nlohmann::json::parse(read(dir_ / "runs" / "points" / "fig05" / "rescale_phi=0.60" / "summary.json"));
   const auto n = point["parameters"]["system"]["n_particles"].get<double>();
-  double norm = 0.0;
-  double m2 = 0.0;
-  double m4 = 0.0;
-  for (const auto& r : hist["t=25"]) {
-    norm += r[1];
-    m2 += r[1] * r[0] * r[0];
-    m4 += r[1] * std::pow(r[0], 4);
-  }
-  ASSERT_GT(norm, 0.0);
-  EXPECT_LT(std::abs(m4 * norm / (m2 * m2) - 3.0), 4.0 * std::sqrt(24.0 / n));
+  const double at_25 = excess_kurtosis(hist["t=25"], 0, 1);
+  ASSERT_FALSE(std::isnan(at_25));
+  EXPECT_LT(std::abs(at_25), 4.0 * std::sqrt(24.0 / n));
   // And the report's Fig 6 verdict is what the run's own histograms say: narrowed when
   // the three components' mean excess kurtosis at t = 35 exceeds two standard errors.
   auto snapshots = read_series(dir_ / "runs" / "points" / "fig05" / "rescale_phi=0.60" / "velocity_histograms.csv");
   double excess = 0.0;
   for (const std::size_t column : {3, 4, 5}) {  // rows: t, T, v, pdf_vx, pdf_vy, pdf_vz, maxwell
-    double mass = 0.0;
-    double s2 = 0.0;
-    double s4 = 0.0;
-    for (const auto& r : snapshots["35"]) {
-      mass += r[column];
-      s2 += r[column] * r[2] * r[2];
-      s4 += r[column] * std::pow(r[2], 4);
-    }
-    ASSERT_GT(mass, 0.0) << column;
-    excess += (s4 * mass / (s2 * s2) - 3.0) / 3.0;
+    const double k = excess_kurtosis(snapshots["35"], 2, column);
+    ASSERT_FALSE(std::isnan(k)) << column;
+    excess += k / 3.0;
   }
   const bool narrowed = excess > 2.0 * std::sqrt(24.0 / (3.0 * n));
   const std::string report = read(dir_ / "report.md");

@@ -436,12 +436,12 @@ void SoftSphereEngine::synchronize() {
   const ForceArrays f{p.fx.data(), p.fy.data(), p.fz.data()};
   if (pending_kicks_ != nullptr) {
     const KickArrays kick = kick_arrays(*pending_kicks_);
-    for_each_chunk(p.size(), settings_.threads, [&](std::size_t begin, std::size_t end, int k) {
+    for_each_chunk(p.size(), chunks_, [&](std::size_t begin, std::size_t end, int k) {
       chunk_work_[static_cast<std::size_t>(k)] = kick_scale_kick(begin, end, v, f, kick, h, scale);
     });
     report_kick_work();
   } else {
-    for_each_chunk(p.size(), settings_.threads,
+    for_each_chunk(p.size(), chunks_,
                    [&](std::size_t begin, std::size_t end, int /*k*/) { kick_scale(begin, end, v, f, h, scale); });
   }
   pending_kicks_ = nullptr;
