@@ -1,8 +1,10 @@
-// The hard-sphere kinematics (hard/collision_rule.hpp) against their closed forms, and
-// the event calendar (hard/event_calendar.hpp) against a brute-force minimum.
+// The hard-sphere kinematics (hard/collision_rule.hpp) against their closed forms, their
+// packed form (hard/simd.hpp) against the scalar one, and the event calendar
+// (hard/event_calendar.hpp) against a brute-force minimum.
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -14,6 +16,7 @@
 #include "enskog/core/units.hpp"
 #include "enskog/hard/collision_rule.hpp"
 #include "enskog/hard/event_calendar.hpp"
+#include "enskog/hard/simd.hpp"
 
 namespace enskog {
 namespace {
@@ -300,6 +303,53 @@ TEST(EventCalendar, TakesLargeBucketsInTheOrderOfTimeThenIndex) {
     calendar.set(next.particle, never);
   }
   EXPECT_EQ(calendar.upcoming().time, never);
+}
+
+#if defined(__AVX2__)
+TEST(SimdPack, TransposeTurnsFourRowsIntoFourColumns) {
+  alignas(32) std::array<std::array<double, 4>, 4> rows{};
+  for (int r = 0; r < 4; ++r) {
+    for (int c = 0; c < 4; ++c) rows[r][c] = 10.0 * r + c + 1.0;
+  }
+  simd::Pack x, y, z, w;
+  simd::transpose(rows[0].data(), rows[1].data(), rows[2].data(), rows[3].data(), x, y, z, w);
+  alignas(32) std::array<std::array<double, 4>, 4> columns{};
+  simd::store(columns[0].data(), x);
+  simd::store(columns[1].data(), y);
+  simd::store(columns[2].data(), z);
+  simd::store(columns[3].data(), w);
+  for (int r = 0; r < 4; ++r) {
+    for (int c = 0; c < 4; ++c) EXPECT_EQ(columns[c][r], rows[r][c]) << "row " << r << ", column " << c;
+  }
+}
+#endif
+
+// A pack of pairs gives, lane by lane, the scalar contact time to the last bit (the
+// engine predicts with packs; the masks and selects of simd.hpp stand in for branches).
+TEST(SimdPack, PackedContactTimeEqualsTheScalarOneInEveryLane) {
+  constexpr int w = simd::width;
+  auto rng = make_rng(31, RngStream::positions);
+  int met = 0, missed = 0;
+  for (int k = 0; k < 2000; ++k) {
+    alignas(32) std::array<std::array<double, w>, 6> in{};
+    for (int l = 0; l < w; ++l) {
+      const Vec3 dr = unit_vector(rng) * (d * (0.999 + 3.0 * uniform01(rng)));
+      const Vec3 dv = gaussian_vector(rng, 1.0);
+      in[0][l] = dr.x, in[1][l] = dr.y, in[2][l] = dr.z, in[3][l] = dv.x, in[4][l] = dv.y, in[5][l] = dv.z;
+    }
+    const simd::Pack packed = contact_time<simd::Pack>(
+        simd::load(in[0].data()), simd::load(in[1].data()), simd::load(in[2].data()), simd::load(in[3].data()),
+        simd::load(in[4].data()), simd::load(in[5].data()), simd::set1(d * d), simd::set1(never));
+    alignas(32) std::array<double, w> times{};
+    simd::store(times.data(), packed);
+    for (int l = 0; l < w; ++l) {
+      const double t = contact_time({in[0][l], in[1][l], in[2][l]}, {in[3][l], in[4][l], in[5][l]}, d * d);
+      ASSERT_EQ(times[l], t) << "lane " << l;
+      ++(t == never ? missed : met);
+    }
+  }
+  EXPECT_GT(met, 2000 * w / 20);
+  EXPECT_GT(missed, 2000 * w / 2);
 }
 
 }  // namespace
