@@ -3,7 +3,8 @@
 # on the paper's system: phi = 0.54, e = 0.9, K = 7e4, dt = 1e-4, T = 1, rescaling every
 # step, FCC start; both timed over the steps after an equilibration, on this machine, in
 # this run. Prints particle-steps per second of each and the ratio; for N >= 32000 also
-# enskog on 2 threads and its speed-up. This machine's speed wanders by 10-30 % from
+# enskog on 2 threads, its speed-up (of the best rates) and the median of the speed-ups
+# of each repeat's pair of runs. This machine's speed wanders by 10-30 % from
 # minute to minute, so each code runs REPEATS times (default 3), alternating, and the
 # best rate of each is reported. SHEAR=G shears both (enskog's shear.rate, LAMMPS's fix
 # deform xy erate G remap v with compute temp/deform); G L must stay within 3 thermal
@@ -22,7 +23,7 @@ read -r rho gamman < <(awk -v phi=$phi -v e=$e -v kn=$kn 'BEGIN { pi = atan2(0, 
   meff = m / 2; le = log(e); printf "%.12g %.12g\n", phi / m, 2 * sqrt(kn / meff) * (-le) / sqrt(pi * pi + le * le) }')
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
-printf "%8s %14s %14s %7s %16s %8s\n" N enskog_1core lammps_1core ratio enskog_2threads speedup
+printf "%8s %14s %14s %7s %16s %8s %15s\n" N enskog_1core lammps_1core ratio enskog_2threads speedup median_speedup
 for n in "${sizes[@]}"; do
   c=$(awk -v n="$n" 'BEGIN { printf "%d", (n / 4) ^ (1 / 3) + 0.5 }')
   # Timed after the FCC start has melted: the number of contacts saturates by t = 0.3
@@ -42,19 +43,27 @@ for n in "${sizes[@]}"; do
     awk -F: '/particle_steps_per_second/ { gsub(/[ ,]/, "", $2); printf "%.4g", $2 }' "$work/enskog_${n}_$1/summary.json"
   }
   best() { awk -v a="$1" -v b="$2" 'BEGIN { print (a + 0 > b + 0) ? a : b }'; }
-  lammps=0 one=0 two=0
+  lammps=0 one=0 two=0 pairs=()
   for ((r = 0; r < ${REPEATS:-3}; r++)); do
     lammps=$(best "$lammps" "$(lammps_rate)")
-    one=$(best "$one" "$(enskog_rate 1)")
-    ((n >= 32000)) && two=$(best "$two" "$(enskog_rate 2)")
+    this_one=$(enskog_rate 1)
+    one=$(best "$one" "$this_one")
+    if ((n >= 32000)); then
+      this_two=$(enskog_rate 2)
+      two=$(best "$two" "$this_two")
+      pairs+=("$(awk -v a="$this_two" -v b="$this_one" 'BEGIN { print a / b }')")
+    fi
   done
   lammps_rate=$lammps
   ratio=$(awk -v a="$one" -v b="$lammps_rate" 'BEGIN { printf "%.2f", a / b }')
-  speedup="-"
+  speedup="-" median="-"
   if ((n >= 32000)); then
     speedup=$(awk -v a="$two" -v b="$one" 'BEGIN { printf "%.2f", a / b }')
+    # The median of the speed-ups of each repeat's two runs, one after the other: a single
+    # lucky one-thread run moves the ratio of the bests.
+    median=$(printf "%s\n" "${pairs[@]}" | sort -g | awk '{ v[NR] = $1 } END { printf "%.2f", NR % 2 ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2 }')
   else
     two="-"
   fi
-  printf "%8s %14s %14s %7s %16s %8s\n" "$n" "$one" "$lammps_rate" "$ratio" "$two" "$speedup"
+  printf "%8s %14s %14s %7s %16s %8s %15s\n" "$n" "$one" "$lammps_rate" "$ratio" "$two" "$speedup" "$median"
 done

@@ -1,0 +1,99 @@
+#!/usr/bin/env bash
+# The project's speed targets in one command: runs the side-by-side benchmarks that
+# measure them on this machine and prints each ratio against its target, with the CPU
+# (lscpu model name), the date and the commit, as the performance table in
+# docs/performance.md wants them.
+#
+#   random acceleration / rescaling   >= 0.8    N = 500 and 32 000    bench/drive_speed.sh
+#   enskog run / the bare engine      >= 0.9    soft and hard         bench/run_overhead.sh
+#   event engine / Smallenburg EDMD   >= 2      the four points       bench/edmd_vs_smallenburg.sh
+#   two threads / one                 >= 1.8    N = 32 000, 256 000   bench/compare_lammps.sh
+#   the quick ye2005 reproduction     <= 600 s  on two cores          enskog reproduce ye2005 --quick
+#
+# A target holds where both the best ratio and the median of the paired ratios hold it
+# (the reproduction: its one wall time). compare_lammps.sh also prints enskog / LAMMPS on one
+# core, shown without a target. A benchmark whose other code is missing (LAMMPS from
+# `scripts/setup --bench`; a clone of github.com/FSmallenburg/EDMD in SMALLENBURG_EDMD)
+# is skipped, and said so. The benchmarks' own output is kept in OUT. About 15 minutes
+# on an AMD EPYC, 2 vCPUs, plus the reproduction with QUICK=1 (2.5 minutes there).
+#
+# usage: [REPEATS=3] [SMALLENBURG_EDMD=clone] [QUICK=1] [OUT=dir] bench/speed_goals.sh
+set -euo pipefail
+here=$(cd "$(dirname "$0")" && pwd)
+root=$(cd "$here/.." && pwd)
+enskog=${ENSKOG:-$root/build/release/enskog}
+[[ -x $enskog ]] || { echo "build enskog first: cmake --preset release && cmake --build --preset release" >&2; exit 1; }
+export REPEATS=${REPEATS:-3}
+out=${OUT:-$(mktemp -d)}
+mkdir -p "$out"
+
+cpu=$(lscpu | sed -n 's/^Model name: *//p' | head -n 1)
+commit=$(git -C "$root" rev-parse --short HEAD 2>/dev/null || echo unknown)
+echo "CPU: $cpu ($(nproc) cores); $(date -u '+%Y-%m-%d %H:%M UTC'); commit $commit; REPEATS=$REPEATS; output in $out"
+
+rows=()  # target|case|best|median|limit|direction (min: at least, max: at most, none)
+skipped=()
+
+run_bench() {  # name, command...: runs it, keeps its output, echoes it as it comes
+  local name=$1
+  shift
+  echo "== $name: $*"
+  "$@" 2>&1 | tee "$out/$name.txt"
+}
+
+run_bench drive_speed "$here/drive_speed.sh" 500 32000
+while read -r n _ _ ratio median _; do
+  rows+=("random acceleration / rescaling|N = $n|$ratio|$median|0.8|min")
+done < <(awk '$1 ~ /^[0-9]+$/' "$out/drive_speed.txt")
+
+run_bench run_overhead "$here/run_overhead.sh"
+while read -r model _ _ ratio median; do
+  rows+=("enskog run / bare engine|$model|$ratio|$median|0.9|min")
+done < <(awk '$1 == "soft" || $1 == "hard"' "$out/run_overhead.txt")
+
+if [[ -n ${SMALLENBURG_EDMD:-} ]]; then
+  run_bench edmd_vs_smallenburg "$here/edmd_vs_smallenburg.sh"
+  while read -r n phi _ _ ratio median; do
+    rows+=("event engine / Smallenburg|N = $n, phi = $phi|$ratio|$median|2|min")
+  done < <(awk '$1 ~ /^[0-9]+$/' "$out/edmd_vs_smallenburg.txt")
+else
+  skipped+=("event engine / Smallenburg: set SMALLENBURG_EDMD to a clone of github.com/FSmallenburg/EDMD")
+fi
+
+if command -v lmp >/dev/null; then
+  run_bench compare_lammps "$here/compare_lammps.sh" 32000 256000
+  while read -r n _ _ ratio _ speedup median; do
+    rows+=("enskog / LAMMPS, one core|N = $n|$ratio|-|-|none")
+    rows+=("two threads / one|N = $n|$speedup|$median|1.8|min")
+  done < <(awk '$1 ~ /^[0-9]+$/' "$out/compare_lammps.txt")
+else
+  skipped+=("two threads / one and enskog / LAMMPS: LAMMPS (lmp) not found; scripts/setup --bench installs it")
+fi
+
+if [[ ${QUICK:-0} == 1 ]]; then
+  echo "== the quick reproduction: $enskog reproduce ye2005 --quick"
+  start=$(date +%s.%N)
+  "$enskog" reproduce ye2005 --quick --quiet --force --out "$out/ye2005-quick" >"$out/ye2005_quick.txt" 2>&1
+  wall=$(awk -v a="$start" -v b="$(date +%s.%N)" 'BEGIN { printf "%.0f", b - a }')
+  echo "wall $wall s"
+  rows+=("quick reproduction (s)|$(nproc) cores|$wall|-|600|max")
+else
+  skipped+=("the quick reproduction: QUICK=1 runs it")
+fi
+
+echo
+echo "CPU: $cpu; commit $commit"
+printf "%-33s %-22s %6s %7s %6s  %s\n" target case best median limit holds
+failed=0
+for row in "${rows[@]}"; do
+  IFS='|' read -r target case best median limit direction <<<"$row"
+  verdict=$(awk -v b="$best" -v m="$median" -v l="$limit" -v d="$direction" 'BEGIN {
+    if (d == "none") { print "-"; exit }
+    ok = (d == "min") ? (b >= l) : (b <= l)
+    if (m != "-") ok = ok && ((d == "min") ? (m >= l) : (m <= l))
+    print ok ? "yes" : "NO" }')
+  [[ $verdict == NO ]] && failed=$((failed + 1))
+  printf "%-33s %-22s %6s %7s %6s  %s\n" "$target" "$case" "$best" "$median" "$limit" "$verdict"
+done
+for s in "${skipped[@]}"; do echo "skipped: $s"; done
+echo "$failed of the measured targets not held"
