@@ -92,7 +92,12 @@ TEST(Virial, ThreadedPairLoopAgreesWithSerial) {
   list.build(s);
   System t = s;
   const PairSums serial = PairForces(1).compute(s, list, law);
-  const PairSums threaded = PairForces(2).compute(t, list, law);
+  PairForces two(2);
+  const PairSums threaded = two.compute(t, list, law);
+  // The half list files every pair across a block edge, those through the periodic
+  // boundary too, under the first block: its share of the rows is less than half.
+  EXPECT_LT(two.block_begin(1), n / 2);
+  EXPECT_GT(two.block_begin(1), n / 4);
   // 12 nearest neighbours each: 6 N contacts, virial 6 N K delta r.
   EXPECT_EQ(serial.contacts, 6 * n);
   EXPECT_NEAR(serial.virial_contact, 6.0 * n * 7e4 * 0.001 * 1.999, 1e-6);

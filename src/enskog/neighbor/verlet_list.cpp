@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <cmath>
 
 #include "enskog/core/error.hpp"
@@ -172,6 +173,8 @@ void VerletList::build_rows_from_pairs(const System& system, double list_range) 
 }
 
 void VerletList::fill_bands(double box_length) {
+  static std::atomic<std::uint64_t> generations{0};
+  generation_ = ++generations;
   const std::size_t n = size();
   const std::size_t stride = n + 1;
   // The pairs' distances at the build, from the positions and offset of the build.

@@ -67,6 +67,9 @@ class VerletList {
   [[nodiscard]] std::size_t size() const { return offsets_.empty() ? 0 : offsets_.size() - 1; }
   [[nodiscard]] std::size_t pair_count() const { return entries_.size(); }
   [[nodiscard]] std::size_t builds() const { return builds_; }
+  // Changes whenever the rows do (a build or a restore), and differs between lists: what
+  // a caller derived from the rows is current while the generation is the same.
+  [[nodiscard]] std::uint64_t generation() const { return generation_; }
   [[nodiscard]] double cutoff() const { return cutoff_; }
   // The list as built (rows, reference positions, build count), for checkpoints; a list
   // restored into one of the same cutoff and skin continues exactly.
@@ -92,6 +95,7 @@ class VerletList {
   bool sort_by_cell_;
   int threads_;
   std::size_t builds_ = 0;
+  std::uint64_t generation_ = 0;
   std::vector<std::uint32_t> offsets_;
   std::vector<std::uint32_t> entries_;  // (j << shift_bits) | shift_code
   std::vector<std::uint32_t> band_entries_, band_owners_;

@@ -172,10 +172,41 @@ void PairForces::prepare(System& system, const VerletList& list, const NormalCon
   job_.shifts = shift_table(system.box);
   job_.vx_shifts = velocity_shift_table(system.box);
   job_.range2 = law.range() * law.range();
+  if (list.generation() != edges_generation_ || system.particles.size() != edges_particles_) cut_blocks();
 }
 
-std::size_t PairForces::chunk_begin(int chunk) const {
-  return chunk_edge(job_.system->particles.size(), threads_, chunk);
+void PairForces::cut_blocks() {
+  const VerletList& list = *job_.list;
+  const std::size_t n = job_.system->particles.size();
+  edges_.assign(static_cast<std::size_t>(threads_) + 1, n);
+  edges_[0] = 0;
+  edges_generation_ = list.generation();
+  edges_particles_ = n;
+  if (threads_ == 1 || list.size() != n) {
+    for (int k = 1; k < threads_; ++k) edges_[static_cast<std::size_t>(k)] = chunk_edge(n, threads_, k);
+    return;
+  }
+  // Each row's work, its pairs in later equal blocks weighted, and the cuts where the
+  // running sum passes each thread's share.
+  std::vector<double> work(n);
+  double total = 0.0;
+  for (int k = 0; k < threads_; ++k) {
+    const std::size_t end = chunk_edge(n, threads_, k + 1);
+    for (std::size_t i = chunk_edge(n, threads_, k); i < end; ++i) {
+      const auto row = list.neighbors_of(i);
+      std::size_t later = 0;
+      for (const std::uint32_t e : row) later += (e >> VerletList::shift_bits) >= end ? 1U : 0U;
+      work[i] = static_cast<double>(row.size()) + (cross_pair_weight - 1.0) * static_cast<double>(later);
+      total += work[i];
+    }
+  }
+  double sum = 0.0;
+  std::size_t i = 0;
+  for (int k = 1; k < threads_; ++k) {
+    const double share = total * static_cast<double>(k) / static_cast<double>(threads_);
+    while (i < n && sum + work[i] <= share) sum += work[i++];
+    edges_[static_cast<std::size_t>(k)] = i;
+  }
 }
 
 void PairForces::pairs(int chunk, std::size_t bands) {

@@ -2,11 +2,15 @@
 // evaluates the contact law for each pair in range, accumulates the forces and, in the
 // same pass, the virial sums the pressure observers need (eqs 27-28).
 //
-// Threads each own a contiguous block of particles (the same blocks as the integrator's
-// loops) and walk their own rows. A pair whose partner j lies in a later block is not
-// written there; its force goes to a small per-thread buffer that j's owner adds after
-// all threads are done. The store is sorted by cell, so such pairs are few. Sums are
-// combined in thread order, so results are deterministic for a given thread count.
+// Threads each own a contiguous block of particles and walk their own rows. A pair whose
+// partner j lies in a later block is not written there; its force goes to a small
+// per-thread buffer that j's owner adds after all threads are done. The store is sorted
+// by cell, so such pairs are few, but each costs several pairs' time (it reads, and
+// defers to, lines another core writes), and the half list puts all of them in the
+// earlier blocks: the blocks are cut where the rows' work, a pair counted once and such a
+// pair cross_pair_weight times, is shared equally (cut again for each new list, from its
+// rows alone). Sums are combined in thread order, so results are deterministic for a
+// given thread count.
 #pragma once
 
 #include <array>
@@ -44,6 +48,8 @@ class PairForces {
   PairSums compute(System& system, const VerletList& list, const NormalContactLaw& law, double kick = 0.0,
                    bool with_stress = true, std::size_t bands = VerletList::bands);
   [[nodiscard]] int threads() const { return threads_; }
+  // Where block k of threads() begins, once prepare() or compute() has seen the list.
+  [[nodiscard]] std::size_t block_begin(int k) const { return chunk_begin(k); }
 
   // compute() in pieces, for a caller that runs the threads itself (SoftSphereEngine's
   // team): prepare() once; pairs(k, bands) for each chunk k of threads() over the
@@ -65,9 +71,18 @@ class PairForces {
     std::array<double, 27> vx_shifts{};
     double range2 = 0.0;
   };
-  [[nodiscard]] std::size_t chunk_begin(int chunk) const;
+  // What a pair with j in a later block counts for: 4 puts the cut at 0.470 N for two
+  // threads at N = 32 000, phi = 0.54, the fastest of the cuts 0.45, 0.47 and 0.50 N
+  // tried there (AMD EPYC; 1 gives 0.481 N).
+  static constexpr double cross_pair_weight = 4.0;
+  [[nodiscard]] std::size_t chunk_begin(int chunk) const { return edges_[static_cast<std::size_t>(chunk)]; }
+  // The blocks' edges for the job's list and system (equal work, see above).
+  void cut_blocks();
 
   int threads_;
+  std::vector<std::size_t> edges_;                      // threads_ + 1 block edges
+  std::uint64_t edges_generation_ = ~std::uint64_t{0};  // of the list they were cut for (none yet)
+  std::size_t edges_particles_ = 0;
   Job job_;
   std::vector<std::vector<DeferredForce>> deferred_;  // one per thread
   std::vector<PairSums> partial_;                     // one per thread
