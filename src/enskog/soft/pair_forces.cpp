@@ -182,8 +182,11 @@ void PairForces::cut_blocks() {
   edges_[0] = 0;
   edges_generation_ = list.generation();
   edges_particles_ = n;
-  if (threads_ == 1 || list.size() != n) {
+  const auto equal_cuts = [&] {
     for (int k = 1; k < threads_; ++k) edges_[static_cast<std::size_t>(k)] = chunk_edge(n, threads_, k);
+  };
+  if (threads_ == 1 || list.size() != n) {
+    equal_cuts();
     return;
   }
   // Each row's work, its pairs in later equal blocks weighted, and the cuts where the
@@ -199,6 +202,10 @@ void PairForces::cut_blocks() {
       work[i] = static_cast<double>(row.size()) + (cross_pair_weight - 1.0) * static_cast<double>(later);
       total += work[i];
     }
+  }
+  if (!(total > 0.0)) {  // no pairs: the rows' own work is all there is
+    equal_cuts();
+    return;
   }
   double sum = 0.0;
   std::size_t i = 0;
