@@ -21,6 +21,8 @@ sizes=("$@")
 phi=0.54 e=0.9 kn=70000
 read -r rho gamman < <(awk -v phi=$phi -v e=$e -v kn=$kn 'BEGIN { pi = atan2(0, -1); m = 4 / 3 * pi;
   meff = m / 2; le = log(e); printf "%.12g %.12g\n", phi / m, 2 * sqrt(kn / meff) * (-le) / sqrt(pi * pi + le * le) }')
+# shellcheck source=median.sh
+source "$here/median.sh"
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 printf "%8s %14s %14s %7s %16s %8s %15s\n" N enskog_1core lammps_1core ratio enskog_2threads speedup median_speedup
@@ -61,7 +63,7 @@ for n in "${sizes[@]}"; do
     speedup=$(awk -v a="$two" -v b="$one" 'BEGIN { printf "%.2f", a / b }')
     # The median of the speed-ups of each repeat's two runs, one after the other: a single
     # lucky one-thread run moves the ratio of the bests.
-    median=$(printf "%s\n" "${pairs[@]}" | sort -g | awk '{ v[NR] = $1 } END { printf "%.2f", NR % 2 ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2 }')
+    median=$(printf "%.2f" "$(median "${pairs[@]}")")
   else
     two="-"
   fi

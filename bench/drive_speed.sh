@@ -14,6 +14,8 @@ enskog=${ENSKOG:-$root/build/release/enskog}
 [[ -x $enskog ]] || { echo "build enskog first: cmake --preset release && cmake --build --preset release" >&2; exit 1; }
 # shellcheck source=pin_cpu.sh
 source "$here/pin_cpu.sh"
+# shellcheck source=median.sh
+source "$here/median.sh"
 sizes=("$@")
 ((${#sizes[@]})) || sizes=(500 32000)
 work=$(mktemp -d)
@@ -37,7 +39,7 @@ for n in "${sizes[@]}"; do
     best_r=$(awk -v x="$best_r" -v y="$r" 'BEGIN { print (y > x) ? y : x }')
     best_a=$(awk -v x="$best_a" -v y="$a" 'BEGIN { print (y > x) ? y : x }')
   done
-  median=$(printf "%s\n" "${ratios[@]}" | sort -g | awk '{ v[NR] = $1 } END { print (NR % 2) ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2 }')
+  median=$(median "${ratios[@]}")
   t_random=$(field "$work/random_acceleration_$n/summary.json" 'd["T"]["mean"]')
   printf "%8s %14.4g %14.4g %7.2f %13.2f %9.4f\n" "$n" "$best_r" "$best_a" \
     "$(awk -v a="$best_a" -v r="$best_r" 'BEGIN { print a / r }')" "$median" "$t_random"

@@ -19,6 +19,8 @@ for exe in enskog bench/enskog_bench bench/enskog_edmd_bench; do
 done
 # shellcheck source=pin_cpu.sh
 source "$here/pin_cpu.sh"
+# shellcheck source=median.sh
+source "$here/median.sh"
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 field() { python3 -c "import json, sys; print(json.load(open(sys.argv[1]))['performance'][sys.argv[2]])" "$@"; }
@@ -46,7 +48,7 @@ for model in soft hard; do
     best_run=$(awk -v x="$best_run" -v y="$r" 'BEGIN { print (y > x) ? y : x }')
     best_bare=$(awk -v x="$best_bare" -v y="$b" 'BEGIN { print (y > x) ? y : x }')
   done
-  median=$(printf "%s\n" "${ratios[@]}" | sort -g | awk '{ v[NR] = $1 } END { print (NR % 2) ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2 }')
+  median=$(median "${ratios[@]}")
   printf "%5s %14.4g %14.4g %7.2f %13.2f\n" "$model" "$best_run" "$best_bare" \
     "$(awk -v r="$best_run" -v b="$best_bare" 'BEGIN { print r / b }')" "$median"
 done

@@ -172,7 +172,9 @@ void PairForces::prepare(System& system, const VerletList& list, const NormalCon
   job_.shifts = shift_table(system.box);
   job_.vx_shifts = velocity_shift_table(system.box);
   job_.range2 = law.range() * law.range();
-  if (list.generation() != edges_generation_ || system.particles.size() != edges_particles_) cut_blocks();
+  if (edges_.empty() || list.generation() != edges_generation_ || edges_.back() != system.particles.size()) {
+    cut_blocks();
+  }
 }
 
 void PairForces::cut_blocks() {
@@ -181,7 +183,6 @@ void PairForces::cut_blocks() {
   edges_.assign(static_cast<std::size_t>(threads_) + 1, n);
   edges_[0] = 0;
   edges_generation_ = list.generation();
-  edges_particles_ = n;
   const auto equal_cuts = [&] {
     for (int k = 1; k < threads_; ++k) edges_[static_cast<std::size_t>(k)] = chunk_edge(n, threads_, k);
   };
@@ -219,8 +220,8 @@ void PairForces::cut_blocks() {
 void PairForces::pairs(int chunk, std::size_t bands) {
   const auto k = static_cast<std::size_t>(chunk);
   const Job& j = job_;
-  const std::size_t begin = chunk_begin(chunk);
-  const std::size_t end = chunk_begin(chunk + 1);
+  const std::size_t begin = block_begin(chunk);
+  const std::size_t end = block_begin(chunk + 1);
   // The last block (and a lone one) has no later block to defer to.
   const bool defers = end < j.system->particles.size();
   const auto run = [&]<bool Stress, bool Defers>() {
@@ -236,8 +237,8 @@ void PairForces::pairs(int chunk, std::size_t bands) {
 void PairForces::deferred(int chunk) {
   Particles& p = job_.system->particles;
   const double kick = job_.kick;
-  const std::size_t begin = chunk_begin(chunk);
-  const std::size_t end = chunk_begin(chunk + 1);
+  const std::size_t begin = block_begin(chunk);
+  const std::size_t end = block_begin(chunk + 1);
   double& speed2 = partial_[static_cast<std::size_t>(chunk)].kicked_speed2;
   for (const auto& buffer : deferred_) {
     for (const DeferredForce& d : buffer) {

@@ -48,8 +48,9 @@ class PairForces {
   PairSums compute(System& system, const VerletList& list, const NormalContactLaw& law, double kick = 0.0,
                    bool with_stress = true, std::size_t bands = VerletList::bands);
   [[nodiscard]] int threads() const { return threads_; }
-  // Where block k of threads() begins, once prepare() or compute() has seen the list.
-  [[nodiscard]] std::size_t block_begin(int k) const { return chunk_begin(k); }
+  // Where block k of threads() begins (k = threads(): the end), once prepare() or
+  // compute() has seen the list.
+  [[nodiscard]] std::size_t block_begin(int k) const { return edges_[static_cast<std::size_t>(k)]; }
 
   // compute() in pieces, for a caller that runs the threads itself (SoftSphereEngine's
   // team): prepare() once; pairs(k, bands) for each chunk k of threads() over the
@@ -75,14 +76,12 @@ class PairForces {
   // threads at N = 32 000, phi = 0.54, the fastest of the cuts 0.45, 0.47 and 0.50 N
   // tried there (AMD EPYC; 1 gives 0.481 N).
   static constexpr double cross_pair_weight = 4.0;
-  [[nodiscard]] std::size_t chunk_begin(int chunk) const { return edges_[static_cast<std::size_t>(chunk)]; }
   // The blocks' edges for the job's list and system (equal work, see above).
   void cut_blocks();
 
   int threads_;
   std::vector<std::size_t> edges_;                      // threads_ + 1 block edges
   std::uint64_t edges_generation_ = ~std::uint64_t{0};  // of the list they were cut for (none yet)
-  std::size_t edges_particles_ = 0;
   Job job_;
   std::vector<std::vector<DeferredForce>> deferred_;  // one per thread
   std::vector<PairSums> partial_;                     // one per thread
