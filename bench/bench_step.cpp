@@ -5,6 +5,7 @@
 #include <benchmark/benchmark.h>
 
 #include "enskog/app/run_simulation.hpp"
+#include "enskog/drive/random_acceleration_driver.hpp"
 #include "enskog/drive/rescale_driver.hpp"
 #include "enskog/init/initial_state.hpp"
 #include "enskog/soft/soft_sphere_engine.hpp"
@@ -37,6 +38,32 @@ void BM_Step(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * 100 * static_cast<std::int64_t>(n));
 }
 BENCHMARK(BM_Step)->Args({500, 1})->Args({32000, 1})->Args({32000, 2})->Unit(benchmark::kMillisecond);
+
+// The random-acceleration driver's draw of one step's kicks (random words, R u, their
+// sums), amplitude fixed: what the driver adds to a step, apart from the kicked drift.
+void BM_RandomAccelerationKicks(benchmark::State& state) {
+  const auto n = static_cast<std::size_t>(state.range(0));
+  const System s = paper_system(n);
+  RandomAccelerationSettings settings;
+  settings.amplitude = 108.55;  // the tuned amplitude at T = 1 on the paper's system
+  RandomAccelerationDriver driver(settings);
+  for (auto _ : state) benchmark::DoNotOptimize(driver.velocity_kicks(s, 1e-4, 1.0));
+  state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(n));
+}
+BENCHMARK(BM_RandomAccelerationKicks)->Arg(500)->Arg(32000);
+
+void BM_StepRandomAcceleration(benchmark::State& state) {
+  const auto n = static_cast<std::size_t>(state.range(0));
+  System s = paper_system(n);
+  RandomAccelerationSettings driven;
+  driven.amplitude = 108.55;
+  RandomAccelerationDriver driver(driven);
+  SoftSphereEngine engine(s, paper_law(s), SoftEngineSettings{}, driver);
+  engine.advance(2000);
+  for (auto _ : state) engine.advance(100);
+  state.SetItemsProcessed(state.iterations() * 100 * static_cast<std::int64_t>(n));
+}
+BENCHMARK(BM_StepRandomAcceleration)->Arg(500)->Arg(32000)->Unit(benchmark::kMillisecond);
 
 void BM_VerletBuild(benchmark::State& state) {
   const auto n = static_cast<std::size_t>(state.range(0));

@@ -1,6 +1,7 @@
 #include "enskog/drive/random_acceleration_driver.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <cstdint>
 #include <numbers>
@@ -32,7 +33,15 @@ struct KickSums {
 // A kick's component in [-1, 1] as a fixed-point integer, in units of 2^-23, the grid R
 // is drawn on (symmetric24): rounded to the nearest, it moves by at most 2^-24.
 inline constexpr float fixed_unit = 0x1.0p23F;
-inline std::int32_t to_fixed(float x) { return static_cast<std::int32_t>(std::nearbyint(x * fixed_unit)); }
+// Rounded to the nearest integer, ties to even (the default rounding mode), as nearbyint
+// and a cast would; GCC makes one vector conversion of it, of those two.
+inline std::int32_t round_to_int(float x) {
+#if defined(__GNUC__) && !defined(__clang__)
+  return __builtin_irintf(x);
+#else
+  return static_cast<std::int32_t>(std::lrint(x));
+#endif
+}
 
 // Particles per block: the block's integer sums of |dv| <= 2^23 stay within 2^30, and
 // those of R^2 <= 2^46 within 2^53, exact.
@@ -40,7 +49,7 @@ inline constexpr std::size_t kick_block = 128;
 
 struct KickBlockSums {
   std::int32_t x = 0, y = 0, z = 0;
-  double square = 0.0;  // of R^2 in units of 2^-46: integers, 128 of at most 2^46, exact in any order
+  std::int64_t square = 0;  // of R^2 in units of 2^-46: 128 of at most 2^46
 };
 
 // dv = R u, in units of the kick a dt 2^-23, from three words per particle, and their
@@ -57,29 +66,31 @@ struct KickBlockSums {
     std::int32_t* __restrict dvz) {
   constexpr float angle_unit = 0x1.0p-23F * std::numbers::pi_v<float> / 4.0F;
   std::int32_t sx = 0, sy = 0, sz = 0;
-  double sq = 0.0;
+  std::int64_t sq = 0;
 #pragma omp simd reduction(+ : sx, sy, sz, sq)
   for (std::size_t i = begin; i < end; ++i) {
     const std::int32_t r24 = top24(r_bits[i]);
-    const float r = on_grid24(r24);
+    // R in units of 2^-23 (so the kick too: scaling by a power of two commutes with every
+    // rounding below, this is R u rounded to the grid, computed without the two scalings).
+    const float r = static_cast<float>(r24);
     const float uz = symmetric24(z_bits[i]);
     const std::uint32_t w = phi_bits[i];
     const SinCosF t = quarter_sincos(static_cast<float>(static_cast<std::int32_t>(w << 2U) >> 8) * angle_unit);
     // Turned by q = w >> 30 quarter turns: (c, s), (-s, c), (-c, -s), (s, -c).
     const bool odd = (w & 0x40000000U) != 0;
-    const float flip = (w & 0x80000000U) != 0 ? -1.0F : 1.0F;
     const float ux = odd ? -t.sin : t.cos;
     const float uy = odd ? t.cos : t.sin;
-    const float rho = std::sqrt(1.0F - uz * uz) * r * flip;
-    const float fx = rho * ux, fy = rho * uy, fz = uz * r;
-    const std::int32_t x = to_fixed(fx), y = to_fixed(fy), z = to_fixed(fz);
+    // Two more quarter turns where w's top bit is set: the sign of rho is that bit.
+    const float rho =
+        std::bit_cast<float>(std::bit_cast<std::uint32_t>(std::sqrt(1.0F - uz * uz) * r) ^ (w & 0x80000000U));
+    const std::int32_t x = round_to_int(rho * ux), y = round_to_int(rho * uy), z = round_to_int(uz * r);
     dvx[i] = x;
     dvy[i] = y;
     dvz[i] = z;
     sx += x;
     sy += y;
     sz += z;
-    sq += static_cast<double>(r24) * static_cast<double>(r24);
+    sq += static_cast<std::int64_t>(r24) * r24;
   }
   return {sx, sy, sz, sq};
 }
@@ -96,7 +107,7 @@ struct KickBlockSums {
     sx += s.x;
     sy += s.y;
     sz += s.z;
-    sq += s.square;
+    sq += static_cast<double>(s.square);
   }
   return {{static_cast<double>(sx), static_cast<double>(sy), static_cast<double>(sz)}, sq};
 }
