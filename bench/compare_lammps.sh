@@ -57,13 +57,13 @@ for n in "${sizes[@]}"; do
     fi
   done
   lammps_rate=$lammps
-  ratio=$(awk -v a="$one" -v b="$lammps_rate" 'BEGIN { printf "%.2f", a / b }')
+  ratio=$(awk -v a="$one" -v b="$lammps_rate" 'BEGIN { printf "%.3f", a / b }')
   speedup="-" median="-"
   if ((n >= 32000)); then
-    speedup=$(awk -v a="$two" -v b="$one" 'BEGIN { printf "%.2f", a / b }')
+    speedup=$(awk -v a="$two" -v b="$one" 'BEGIN { printf "%.3f", a / b }')
     # The median of the speed-ups of each repeat's two runs, one after the other: a single
     # lucky one-thread run moves the ratio of the bests.
-    median=$(printf "%.2f" "$(median "${pairs[@]}")")
+    median=$(printf "%.3f" "$(median "${pairs[@]}")")
   else
     two="-"
   fi

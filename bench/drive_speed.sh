@@ -41,6 +41,6 @@ for n in "${sizes[@]}"; do
   done
   median=$(median "${ratios[@]}")
   t_random=$(field "$work/random_acceleration_$n/summary.json" 'd["T"]["mean"]')
-  printf "%8s %14.4g %14.4g %7.2f %13.2f %9.4f\n" "$n" "$best_r" "$best_a" \
+  printf "%8s %14.4g %14.4g %7.3f %13.3f %9.4f\n" "$n" "$best_r" "$best_a" \
     "$(awk -v a="$best_a" -v r="$best_r" 'BEGIN { print a / r }')" "$median" "$t_random"
 done

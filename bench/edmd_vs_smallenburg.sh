@@ -89,6 +89,6 @@ for point in "${points[@]}"; do
     for (i = 1; i <= k; i++) { if (a[i] > best_a) best_a = a[i]; if (b[i] > best_b) best_b = b[i]; q[i] = a[i] / b[i] }
     for (i = 1; i <= k; i++) for (j = i + 1; j <= k; j++) if (q[j] < q[i]) { t = q[i]; q[i] = q[j]; q[j] = t }
     median = k % 2 ? q[(k + 1) / 2] : 0.5 * (q[k / 2] + q[k / 2 + 1])
-    printf "%6d %5.2f %14.4g %14.4g %7.2f %13.2f\n", n, phi, best_a, best_b, best_a / best_b, median
+    printf "%6d %5.2f %14.4g %14.4g %7.3f %13.3f\n", n, phi, best_a, best_b, best_a / best_b, median
   }'
 done

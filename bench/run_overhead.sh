@@ -49,6 +49,6 @@ for model in soft hard; do
     best_bare=$(awk -v x="$best_bare" -v y="$b" 'BEGIN { print (y > x) ? y : x }')
   done
   median=$(median "${ratios[@]}")
-  printf "%5s %14.4g %14.4g %7.2f %13.2f\n" "$model" "$best_run" "$best_bare" \
+  printf "%5s %14.4g %14.4g %7.3f %13.3f\n" "$model" "$best_run" "$best_bare" \
     "$(awk -v r="$best_run" -v b="$best_bare" 'BEGIN { print r / b }')" "$median"
 done

@@ -11,7 +11,8 @@
 #   the quick ye2005 reproduction     <= 600 s  on two cores          enskog reproduce ye2005 --quick
 #
 # A target holds where both the best ratio and the median of the paired ratios hold it
-# (the reproduction: its one wall time). compare_lammps.sh also prints enskog / LAMMPS on one
+# (the reproduction: its one wall time), compared with the three decimals the scripts
+# print: 0.799 does not hold 0.8. compare_lammps.sh also prints enskog / LAMMPS on one
 # core, shown without a target. A benchmark whose other code is missing (LAMMPS from
 # `scripts/setup --bench`; a clone of github.com/FSmallenburg/EDMD in SMALLENBURG_EDMD)
 # is skipped, and said so. The benchmarks' own output is kept in OUT. About 15 minutes
