@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <thread>
 #include <utility>
 #include <vector>
@@ -48,6 +49,7 @@ struct Options {
   double max_overlap = 1.0;
   bool team = true;
   bool kicks = false;  // a tuned random acceleration in place of rescaling
+  std::size_t drift_zeroes_forces_up_to = SoftEngineSettings{}.drift_zeroes_forces_up_to;
 };
 
 RunEnd run(const Options& o) {
@@ -62,6 +64,7 @@ RunEnd run(const Options& o) {
   settings.threads = o.threads;
   settings.max_overlap = o.max_overlap;
   settings.team = o.team;
+  settings.drift_zeroes_forces_up_to = o.drift_zeroes_forces_up_to;
   SoftSphereEngine engine(r.system, law_of(r.system), settings, o.kicks ? static_cast<Driver&>(kicks) : rescale);
   for (int c = 0; c < o.calls && !engine.instability().found; ++c) engine.advance(o.steps);
   r.builds = engine.neighbors().builds();
@@ -98,6 +101,27 @@ TEST(SoftEngineThreads, TeamsFollowTheOneThreadTrajectory) {
     EXPECT_LT(largest_difference(many.system.particles.x, one.system.particles.x), 1e-9) << threads;
     EXPECT_LT(largest_difference(many.system.particles.vz, one.system.particles.vz), 1e-9) << threads;
     EXPECT_NEAR(many.system.time, one.system.time, 1e-12);
+  }
+}
+
+// Whether the drift zeroes the forces or the pair loop clears them first, the forces
+// the pair loop adds up start from zero: the same bits, on one thread and in a team,
+// rescaled or kicked, through list builds.
+TEST(SoftEngineThreads, ForcesClearedByTheDriftOrByThePairLoopGiveTheSameBits) {
+  for (const int threads : {1, 2}) {
+    for (const bool kicks : {false, true}) {
+      Options drift_clears{threads};
+      drift_clears.kicks = kicks;
+      drift_clears.drift_zeroes_forces_up_to = std::numeric_limits<std::size_t>::max();
+      Options loop_clears = drift_clears;
+      loop_clears.drift_zeroes_forces_up_to = 0;
+      const RunEnd a = run(drift_clears), b = run(loop_clears);
+      ASSERT_GE(a.builds, 4U);
+      EXPECT_EQ(a.system.particles.x, b.system.particles.x) << threads << " threads, kicks " << kicks;
+      EXPECT_EQ(a.system.particles.vz, b.system.particles.vz) << threads << " threads, kicks " << kicks;
+      EXPECT_EQ(a.system.particles.fy, b.system.particles.fy) << threads << " threads, kicks " << kicks;
+      EXPECT_EQ(a.sums.virial_contact, b.sums.virial_contact);
+    }
   }
 }
 

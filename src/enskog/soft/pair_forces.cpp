@@ -64,7 +64,7 @@ inline double add_product(double f, double a, double b) {
 template <bool Stress, bool Defers>
 PairSums pair_block(Particles& p, const VerletList& list, const std::size_t bands, const NormalContactLaw law,
                     const std::array<Vec3, 27> shifts, const std::array<double, 27> vx_shifts, const double range2,
-                    const double kick, const std::size_t begin, const std::size_t end,
+                    const double kick, const std::size_t begin, const std::size_t end, const bool forces_zeroed,
                     std::vector<DeferredForce>& deferred) {
   double* __restrict fx = p.fx.data();
   double* __restrict fy = p.fy.data();
@@ -77,9 +77,11 @@ PairSums pair_block(Particles& p, const VerletList& list, const std::size_t band
   const double* __restrict vz = p.vz.data();
   const std::uint32_t* __restrict entries = list.band_entries().data();
   const std::uint32_t* __restrict owners = list.band_owners().data();
-  std::fill(fx + begin, fx + end, 0.0);
-  std::fill(fy + begin, fy + end, 0.0);
-  std::fill(fz + begin, fz + end, 0.0);
+  if (!forces_zeroed) {
+    std::fill(fx + begin, fx + end, 0.0);
+    std::fill(fy + begin, fy + end, 0.0);
+    std::fill(fz + begin, fz + end, 0.0);
+  }
   deferred.clear();
   PairSums sums;
   // With one block the bands' runs are contiguous: one loop.
@@ -153,8 +155,8 @@ PairForces::PairForces(int threads) : threads_(std::max(threads, 1)) {
 }
 
 PairSums PairForces::compute(System& system, const VerletList& list, const NormalContactLaw& law, double kick,
-                             bool with_stress, std::size_t bands) {
-  prepare(system, list, law, kick, with_stress);
+                             bool with_stress, std::size_t bands, bool forces_zeroed) {
+  prepare(system, list, law, kick, with_stress, forces_zeroed);
   // One block defers nothing: its second pass finds no entries.
   for_each_chunk_then(
       system.particles.size(), threads_, [&](std::size_t, std::size_t, int k) { pairs(k, bands); },
@@ -163,12 +165,13 @@ PairSums PairForces::compute(System& system, const VerletList& list, const Norma
 }
 
 void PairForces::prepare(System& system, const VerletList& list, const NormalContactLaw& law, double kick,
-                         bool with_stress) {
+                         bool with_stress, bool forces_zeroed) {
   job_.system = &system;
   job_.list = &list;
   job_.law = &law;
   job_.kick = kick;
   job_.with_stress = with_stress;
+  job_.forces_zeroed = forces_zeroed;
   job_.shifts = shift_table(system.box);
   job_.vx_shifts = velocity_shift_table(system.box);
   job_.range2 = law.range() * law.range();
@@ -226,7 +229,7 @@ void PairForces::pairs(int chunk, std::size_t bands) {
   const bool defers = end < j.system->particles.size();
   const auto run = [&]<bool Stress, bool Defers>() {
     return pair_block<Stress, Defers>(j.system->particles, *j.list, bands, *j.law, j.shifts, j.vx_shifts, j.range2,
-                                      j.kick, begin, end, deferred_[k]);
+                                      j.kick, begin, end, j.forces_zeroed, deferred_[k]);
   };
   partial_[k] = j.with_stress ? (defers ? run.operator()<true, true>() : run.operator()<true, false>())
                               : (defers ? run.operator()<false, true>() : run.operator()<false, false>());

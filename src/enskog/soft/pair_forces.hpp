@@ -45,8 +45,10 @@ class PairForces {
   // Without with_stress the stress tensors, the dissipation and the potential stay zero.
   // Only the list's first `bands` bands are read: the caller vouches that the others hold
   // no pair within range (VerletList::bands_in_reach); the result is the same bit for bit.
+  // forces_zeroed: the caller has set every force to zero already (the engine's drift
+  // does, as it reads them for the last time), so the blocks do not clear theirs.
   PairSums compute(System& system, const VerletList& list, const NormalContactLaw& law, double kick = 0.0,
-                   bool with_stress = true, std::size_t bands = VerletList::bands);
+                   bool with_stress = true, std::size_t bands = VerletList::bands, bool forces_zeroed = false);
   [[nodiscard]] int threads() const { return threads_; }
   // Where block k of threads() begins (k = threads(): the end), once prepare() or
   // compute() has seen the list.
@@ -56,7 +58,8 @@ class PairForces {
   // team): prepare() once; pairs(k, bands) for each chunk k of threads() over the
   // particles; once all are done, deferred(k) for each chunk; then sum(). The same bits as
   // compute(). The system, list and law must outlive the pieces.
-  void prepare(System& system, const VerletList& list, const NormalContactLaw& law, double kick, bool with_stress);
+  void prepare(System& system, const VerletList& list, const NormalContactLaw& law, double kick, bool with_stress,
+               bool forces_zeroed = false);
   void pairs(int chunk, std::size_t bands);
   void deferred(int chunk);
   [[nodiscard]] PairSums sum() const;
@@ -68,6 +71,7 @@ class PairForces {
     const NormalContactLaw* law = nullptr;
     double kick = 0.0;
     bool with_stress = true;
+    bool forces_zeroed = false;
     std::array<Vec3, 27> shifts{};
     std::array<double, 27> vx_shifts{};
     double range2 = 0.0;

@@ -27,9 +27,9 @@ struct VelocityArrays {
   double* __restrict vz;
 };
 struct ForceArrays {
-  const double* __restrict fx;
-  const double* __restrict fy;
-  const double* __restrict fz;
+  double* __restrict fx;
+  double* __restrict fy;
+  double* __restrict fz;
 };
 
 // A driver's kicks scale dv - mean (VelocityKicks).
@@ -56,7 +56,7 @@ struct DriftStep {
 // the driver's energy account), in drift_lanes partial sums added in a fixed order.
 inline constexpr std::size_t drift_lanes = 8;
 
-template <bool Kicked, bool Vector>
+template <bool Kicked, bool ZeroForces, bool Vector>
 [[gnu::always_inline]] inline double kick_drift_loop(std::size_t begin, std::size_t end, VelocityArrays v,
                                                      ForceArrays f, KickArrays kick, double* __restrict x,
                                                      double* __restrict y, double* __restrict z,
@@ -65,9 +65,9 @@ template <bool Kicked, bool Vector>
   double* __restrict vx = v.vx;
   double* __restrict vy = v.vy;
   double* __restrict vz = v.vz;
-  const double* __restrict fx = f.fx;
-  const double* __restrict fy = f.fy;
-  const double* __restrict fz = f.fz;
+  double* __restrict fx = f.fx;
+  double* __restrict fy = f.fy;
+  double* __restrict fz = f.fz;
   const std::int32_t* __restrict dvx = kick.dvx;
   const std::int32_t* __restrict dvy = kick.dvy;
   const std::int32_t* __restrict dvz = kick.dvz;
@@ -87,6 +87,11 @@ template <bool Kicked, bool Vector>
     vxi += step.h * fx[i];
     vyi += step.h * fy[i];
     vzi += step.h * fz[i];
+    if constexpr (ZeroForces) {  // read for the last time: zeroed for the pair loop (drift_zeroes_forces)
+      fx[i] = 0.0;
+      fy[i] = 0.0;
+      fz[i] = 0.0;
+    }
     vx[i] = vxi;
     vy[i] = vyi;
     vz[i] = vzi;
@@ -119,40 +124,42 @@ template <bool Kicked, bool Vector>
 
 // The drift of [begin, end): whole rounds of drift_lanes particles in the vector loop,
 // the rest in order after them.
-template <bool Kicked>
+template <bool Kicked, bool ZeroForces>
 [[gnu::always_inline]] inline double kick_drift_range(std::size_t begin, std::size_t end, VelocityArrays v,
                                                       ForceArrays f, KickArrays kick, double* x, double* y, double* z,
                                                       const double* x0, const double* y0, const double* z0,
                                                       DriftStep step, double* work) {
   const std::size_t split = begin + (end - begin) / drift_lanes * drift_lanes;
   double dot = 0.0;
-  const double vector_moved2 = kick_drift_loop<Kicked, true>(begin, split, v, f, kick, x, y, z, x0, y0, z0, step, dot);
-  const double tail_moved2 = kick_drift_loop<Kicked, false>(split, end, v, f, kick, x, y, z, x0, y0, z0, step, dot);
+  const double vector_moved2 =
+      kick_drift_loop<Kicked, ZeroForces, true>(begin, split, v, f, kick, x, y, z, x0, y0, z0, step, dot);
+  const double tail_moved2 =
+      kick_drift_loop<Kicked, ZeroForces, false>(split, end, v, f, kick, x, y, z, x0, y0, z0, step, dot);
   if constexpr (Kicked) *work = dot;
   return std::max(vector_moved2, tail_moved2);
 }
 
-template <bool Kicked>
+template <bool Kicked, bool ZeroForces>
 [[gnu::noinline]] double kick_drift_baseline(std::size_t begin, std::size_t end, VelocityArrays v, ForceArrays f,
                                              KickArrays kick, double* x, double* y, double* z, const double* x0,
                                              const double* y0, const double* z0, DriftStep step, double* work) {
-  return kick_drift_range<Kicked>(begin, end, v, f, kick, x, y, z, x0, y0, z0, step, work);
+  return kick_drift_range<Kicked, ZeroForces>(begin, end, v, f, kick, x, y, z, x0, y0, z0, step, work);
 }
 
 #if ENSKOG_AVX512_KERNELS
 // Eight doubles a round fill two 256-bit vectors: AVX-512 gains its 32 registers here,
 // not its width, for both AVX-512 choices.
-template <bool Kicked>
+template <bool Kicked, bool ZeroForces>
 [[gnu::noinline]] ENSKOG_AVX512_256_KERNEL double kick_drift_avx512(std::size_t begin, std::size_t end,
                                                                     VelocityArrays v, ForceArrays f, KickArrays kick,
                                                                     double* x, double* y, double* z, const double* x0,
                                                                     const double* y0, const double* z0, DriftStep step,
                                                                     double* work) {
-  return kick_drift_range<Kicked>(begin, end, v, f, kick, x, y, z, x0, y0, z0, step, work);
+  return kick_drift_range<Kicked, ZeroForces>(begin, end, v, f, kick, x, y, z, x0, y0, z0, step, work);
 }
 #endif
 
-template <bool Kicked>
+template <bool Kicked, bool ZeroForces>
 double kick_drift(std::size_t begin, std::size_t end, VelocityArrays v, ForceArrays f, KickArrays kick, double* x,
                   double* y, double* z, const double* x0, const double* y0, const double* z0, DriftStep step,
                   double* work) {
@@ -160,9 +167,9 @@ double kick_drift(std::size_t begin, std::size_t end, VelocityArrays v, ForceArr
   // Not the plain drift: its 512-bit build, a pure stream through memory, made two threads
   // at N = 32 000 12 % slower (AMD EPYC, Zen 5).
   if (Kicked && vector_kernels() != VectorKernels::baseline)
-    return kick_drift_avx512<Kicked>(begin, end, v, f, kick, x, y, z, x0, y0, z0, step, work);
+    return kick_drift_avx512<Kicked, ZeroForces>(begin, end, v, f, kick, x, y, z, x0, y0, z0, step, work);
 #endif
-  return kick_drift_baseline<Kicked>(begin, end, v, f, kick, x, y, z, x0, y0, z0, step, work);
+  return kick_drift_baseline<Kicked, ZeroForces>(begin, end, v, f, kick, x, y, z, x0, y0, z0, step, work);
 }
 
 // v = s (v + h F) + scale dv - mean; returns the sum of v . (dv - mean) with v before the kicks.
@@ -207,10 +214,11 @@ SoftSphereEngine::SoftSphereEngine(System& system, const NormalContactLaw& law, 
       forces_(settings.threads),
       chunks_(std::max(settings.threads, 1)),
       chunk_moved2_(static_cast<std::size_t>(chunks_), 0.0),
-      chunk_work_(chunk_moved2_.size(), 0.0) {
+      chunk_work_(chunk_moved2_.size(), 0.0),
+      drift_zeroes_forces_(chunk_edge(system.particles.size(), chunks_, 1) <= settings.drift_zeroes_forces_up_to) {
   vector_kernels();  // ENSKOG_SIMD is read (and a bad value thrown) here, not inside a threaded loop
   neighbors_.build(system_);
-  compute_forces(true);
+  compute_forces(true, false);
 }
 
 void SoftSphereEngine::advance(std::uint64_t k) {
@@ -247,7 +255,7 @@ bool SoftSphereEngine::team_usable() const {
 
 bool SoftSphereEngine::after_drift(bool with_stress) {
   update_neighbors_if_needed();
-  compute_forces(with_stress);
+  compute_forces(with_stress, drift_zeroes_forces_);
   return end_step();
 }
 
@@ -277,7 +285,7 @@ std::uint64_t SoftSphereEngine::team_steps(std::uint64_t k, TeamStop& stop) {
   std::exception_ptr failure;
   std::optional<SpinBarrier> barrier;
   prepare_drift();
-  forces_.prepare(system_, neighbors_, law_, kick, k == 1);
+  forces_.prepare(system_, neighbors_, law_, kick, k == 1, drift_zeroes_forces_);
 #pragma omp parallel num_threads(chunks_)
   {
 #ifdef _OPENMP
@@ -311,7 +319,7 @@ std::uint64_t SoftSphereEngine::team_steps(std::uint64_t k, TeamStop& stop) {
           go_on = stop == TeamStop::list_build;
           if (go_on) {
             prepare_drift();
-            forces_.prepare(system_, neighbors_, law_, kick, done + 1 == k);
+            forces_.prepare(system_, neighbors_, law_, kick, done + 1 == k, drift_zeroes_forces_);
           }
         } catch (...) {
           failure = std::current_exception();
@@ -363,13 +371,16 @@ void SoftSphereEngine::drift_chunk(int chunk) {
   const double* z0 = neighbors_.reference_z().data();
   const DriftStep step{drift_hp_, drift_scale_, h, settings_.dt};
   const auto c = static_cast<std::size_t>(chunk);
-  if (drift_kicks_ != nullptr) {
-    chunk_moved2_[c] = kick_drift<true>(begin, end, v, f, kick_arrays(*drift_kicks_), p.x.data(), p.y.data(),
-                                        p.z.data(), x0, y0, z0, step, &chunk_work_[c]);
-  } else {  // the kicks are not read
-    chunk_moved2_[c] = kick_drift<false>(begin, end, v, f, KickArrays{}, p.x.data(), p.y.data(), p.z.data(), x0, y0, z0,
-                                         step, nullptr);
-  }
+  const auto drift = [&]<bool Kicked, bool ZeroForces>() {
+    // Without kicks they are not read.
+    const KickArrays kick = Kicked ? kick_arrays(*drift_kicks_) : KickArrays{};
+    return kick_drift<Kicked, ZeroForces>(begin, end, v, f, kick, p.x.data(), p.y.data(), p.z.data(), x0, y0, z0, step,
+                                          Kicked ? &chunk_work_[c] : nullptr);
+  };
+  const bool kicked = drift_kicks_ != nullptr;
+  chunk_moved2_[c] = drift_zeroes_forces_
+                         ? (kicked ? drift.operator()<true, true>() : drift.operator()<false, true>())
+                         : (kicked ? drift.operator()<true, false>() : drift.operator()<false, false>());
 }
 
 bool SoftSphereEngine::rebuild_due(double& farthest2) const {
@@ -393,9 +404,10 @@ void SoftSphereEngine::update_neighbors_if_needed() {
   max_displacement_ = 0.0;
 }
 
-void SoftSphereEngine::compute_forces(bool with_stress) {
+void SoftSphereEngine::compute_forces(bool with_stress, bool forces_zeroed) {
   const std::size_t bands = neighbors_.bands_in_reach(max_displacement_, system_.box);
-  pair_sums_ = forces_.compute(system_, neighbors_, law_, 0.5 * settings_.dt / system_.mass, with_stress, bands);
+  pair_sums_ =
+      forces_.compute(system_, neighbors_, law_, 0.5 * settings_.dt / system_.mass, with_stress, bands, forces_zeroed);
 }
 
 void SoftSphereEngine::measure_half_kicked_energy() {

@@ -35,6 +35,14 @@ struct SoftEngineSettings {
   // there is a core per thread, no shear and a driver that only rescales or adds kicks);
   // false: a parallel region per loop, as on one thread. The same bits either way.
   bool team = true;
+  // Where a thread's chunk holds at most this many particles, the drift zeroes each force
+  // as it reads it for the last time, for the pair loop to add the new one to; above, the
+  // pair loop clears its block first, a pass of its own, which is then faster: it leaves
+  // the forces in the core's cache for the loop (AMD EPYC, Zen 5, 1 MB of L2 a core:
+  // zeroed in the drift, 1.04 times as fast at N = 500, 1.02-1.03 at 4000 and 13 500 on
+  // one thread, 1.00-1.06 at 32 000 on two, 0.94-0.97 at 32 000 on one). The same bits
+  // either way.
+  std::size_t drift_zeroes_forces_up_to = 16384;
 };
 
 // The step where a run went unstable: an overlap beyond SoftEngineSettings::max_overlap,
@@ -83,7 +91,9 @@ class SoftSphereEngine {
   bool rebuild_due(double& farthest2) const;  // from the chunks' farthest displacements
   void finish_drift();                        // hands on the kicks' work, clears what was pending
   void update_neighbors_if_needed();
-  void compute_forces(bool with_stress);
+  // forces_zeroed: the drift has zeroed the forces (drift_zeroes_forces_), the pair loop
+  // need not.
+  void compute_forces(bool with_stress, bool forces_zeroed);
   void measure_half_kicked_energy();  // kinetic energy of v + h F, without storing it
   void drive();                       // a pure rescale or pure kicks stay pending; others act now
   void synchronize();                 // writes a pending kick, scale and kicks into v
@@ -109,6 +119,7 @@ class SoftSphereEngine {
   int chunks_;                                    // the particles' chunks: one per thread asked for
   std::vector<double> chunk_moved2_;              // one per chunk: the farthest squared, of its particles
   std::vector<double> chunk_work_;                // one per chunk: sum of v . dv of the kicks it added
+  bool drift_zeroes_forces_;                      // SoftEngineSettings::drift_zeroes_forces_up_to, for this size
   bool driver_folds_ = true;                      // the driver has only rescaled or kicked so far
   std::uint64_t steps_ = 0;
 };
