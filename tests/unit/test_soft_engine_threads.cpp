@@ -82,7 +82,7 @@ RunEnd run(int threads, int calls, std::uint64_t steps, double max_overlap = 1.0
 // would take the ordinary path.
 bool team_can_run() { return std::thread::hardware_concurrency() >= 2; }
 
-double largest_difference(const std::vector<double>& a, const std::vector<double>& b) {
+double largest_difference(const ParticleArray& a, const ParticleArray& b) {
   double worst = 0.0;
   for (std::size_t i = 0; i < a.size(); ++i) worst = std::max(worst, std::abs(a[i] - b[i]));
   return worst;

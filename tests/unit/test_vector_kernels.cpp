@@ -24,7 +24,7 @@ namespace {
 // The state after a tuned random-acceleration run on the given kernels. 501 particles
 // in three threads' chunks leave rounds of eight unfilled, so the drift's tails run too.
 struct RunEnd {
-  std::vector<double> x, vx, vz;
+  ParticleArray x, vx, vz;
   double amplitude = 0.0;
 };
 

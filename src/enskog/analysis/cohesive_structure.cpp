@@ -54,7 +54,7 @@ ClusterCensus bonded_clusters(const System& system, double bond_distance) {
 double structure_factor_at_smallest_k(const System& system) {
   const double k = 2.0 * std::numbers::pi / system.box.length();
   const auto& p = system.particles;
-  const std::vector<double>* axes[3] = {&p.x, &p.y, &p.z};
+  const ParticleArray* axes[3] = {&p.x, &p.y, &p.z};
   double sum = 0.0;
   for (const auto* coordinate : axes) {
     std::complex<double> rho = 0.0;

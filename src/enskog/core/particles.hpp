@@ -7,15 +7,19 @@
 #include <cstdint>
 #include <vector>
 
+#include "enskog/core/staggered_allocator.hpp"
 #include "enskog/core/vec3.hpp"
 
 namespace enskog {
 
+// One component of every particle (StaggeredAllocator: each array at its own page offset).
+using ParticleArray = std::vector<double, StaggeredAllocator<double>>;
+
 struct Particles {
-  std::vector<double> x, y, z;     // positions (not necessarily wrapped between list builds)
-  std::vector<double> vx, vy, vz;  // velocities
-  std::vector<double> fx, fy, fz;  // forces of the last force evaluation
-  std::vector<std::uint32_t> id;   // stable identity; the store may be reordered for locality
+  ParticleArray x, y, z;          // positions (not necessarily wrapped between list builds)
+  ParticleArray vx, vy, vz;       // velocities
+  ParticleArray fx, fy, fz;       // forces of the last force evaluation
+  std::vector<std::uint32_t> id;  // stable identity; the store may be reordered for locality
 
   explicit Particles(std::size_t n = 0) { resize(n); }
 

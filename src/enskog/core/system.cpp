@@ -1,5 +1,6 @@
 #include "enskog/core/system.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <numbers>
@@ -7,13 +8,14 @@
 namespace enskog {
 
 void reorder_particles(Particles& p, const std::vector<std::uint32_t>& order, int threads) {
-  std::array<std::vector<double>*, 9> arrays{&p.x, &p.y, &p.z, &p.vx, &p.vy, &p.vz, &p.fx, &p.fy, &p.fz};
+  std::array<ParticleArray*, 9> arrays{&p.x, &p.y, &p.z, &p.vx, &p.vy, &p.vz, &p.fx, &p.fy, &p.fz};
 #pragma omp parallel for schedule(static, 1) num_threads(threads) if (threads > 1)
   for (std::size_t a = 0; a < arrays.size(); ++a) {
+    // Written back in place: the arrays keep the page offsets they were given.
     std::vector<double> tmp(order.size());
-    const auto& src = *arrays[a];
-    for (std::size_t k = 0; k < order.size(); ++k) tmp[k] = src[order[k]];
-    arrays[a]->swap(tmp);
+    auto& array = *arrays[a];
+    for (std::size_t k = 0; k < order.size(); ++k) tmp[k] = array[order[k]];
+    std::copy(tmp.begin(), tmp.end(), array.begin());
   }
   std::vector<std::uint32_t> ids(p.size());
   for (std::size_t k = 0; k < order.size(); ++k) ids[k] = p.id[order[k]];

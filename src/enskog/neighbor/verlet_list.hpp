@@ -44,9 +44,9 @@ class VerletList {
   }
   // Positions at the last build, for callers that check the displacement themselves
   // (the integrator does, inside its drift loop).
-  [[nodiscard]] const std::vector<double>& reference_x() const { return x0_; }
-  [[nodiscard]] const std::vector<double>& reference_y() const { return y0_; }
-  [[nodiscard]] const std::vector<double>& reference_z() const { return z0_; }
+  [[nodiscard]] const ParticleArray& reference_x() const { return x0_; }
+  [[nodiscard]] const ParticleArray& reference_y() const { return y0_; }
+  [[nodiscard]] const ParticleArray& reference_z() const { return z0_; }
 
   [[nodiscard]] std::span<const std::uint32_t> neighbors_of(std::size_t i) const {
     return {entries_.data() + offsets_[i], entries_.data() + offsets_[i + 1]};
@@ -102,7 +102,7 @@ class VerletList {
   std::vector<std::uint32_t> band_offsets_;       // bands blocks of size() + 1
   std::vector<std::uint8_t> band_;                // scratch of fill_bands: each entry's band
   std::vector<std::vector<std::uint32_t>> rows_;  // scratch of build_rows_from_cells: each thread's rows
-  std::vector<double> x0_, y0_, z0_;              // positions at the last build
+  ParticleArray x0_, y0_, z0_;                    // positions at the last build
   double offset_at_build_ = 0.0;                  // the (folded) shear offset at the last build
 };
 
