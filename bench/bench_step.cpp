@@ -39,13 +39,18 @@ void BM_Step(benchmark::State& state) {
 }
 BENCHMARK(BM_Step)->Args({500, 1})->Args({32000, 1})->Args({32000, 2})->Unit(benchmark::kMillisecond);
 
+// The amplitude the random-acceleration driver tunes to on the paper's system at N = 500
+// (bench/drive_speed.sh's run: summary.json's driver amplitude, 108.55, with T = 0.997),
+// fixed here so that the benchmarks time the kicks and not the tuning.
+constexpr double tuned_amplitude = 108.55;
+
 // The random-acceleration driver's draw of one step's kicks (random words, R u, their
 // sums), amplitude fixed: what the driver adds to a step, apart from the kicked drift.
 void BM_RandomAccelerationKicks(benchmark::State& state) {
   const auto n = static_cast<std::size_t>(state.range(0));
   const System s = paper_system(n);
   RandomAccelerationSettings settings;
-  settings.amplitude = 108.55;  // the tuned amplitude at T = 1 on the paper's system
+  settings.amplitude = tuned_amplitude;
   RandomAccelerationDriver driver(settings);
   for (auto _ : state) benchmark::DoNotOptimize(driver.velocity_kicks(s, 1e-4, 1.0));
   state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(n));
@@ -56,7 +61,7 @@ void BM_StepRandomAcceleration(benchmark::State& state) {
   const auto n = static_cast<std::size_t>(state.range(0));
   System s = paper_system(n);
   RandomAccelerationSettings driven;
-  driven.amplitude = 108.55;
+  driven.amplitude = tuned_amplitude;
   RandomAccelerationDriver driver(driven);
   SoftSphereEngine engine(s, paper_law(s), SoftEngineSettings{}, driver);
   engine.advance(2000);

@@ -215,7 +215,9 @@ SoftSphereEngine::SoftSphereEngine(System& system, const NormalContactLaw& law, 
       chunks_(std::max(settings.threads, 1)),
       chunk_moved2_(static_cast<std::size_t>(chunks_), 0.0),
       chunk_work_(chunk_moved2_.size(), 0.0),
-      drift_zeroes_forces_(chunk_edge(system.particles.size(), chunks_, 1) <= settings.drift_zeroes_forces_up_to) {
+      drift_zeroes_forces_(  // the largest chunk's particles
+          (system.particles.size() + static_cast<std::size_t>(chunks_) - 1) / static_cast<std::size_t>(chunks_) <=
+          settings.drift_zeroes_forces_up_to) {
   vector_kernels();  // ENSKOG_SIMD is read (and a bad value thrown) here, not inside a threaded loop
   neighbors_.build(system_);
   compute_forces(true, false);

@@ -40,7 +40,7 @@ struct SoftEngineSettings {
   // pair loop clears its block first, a pass of its own, which is then faster: it leaves
   // the forces in the core's cache for the loop (AMD EPYC, Zen 5, 1 MB of L2 a core:
   // zeroed in the drift, 1.04 times as fast at N = 500, 1.02-1.03 at 4000 and 13 500 on
-  // one thread, 1.00-1.06 at 32 000 on two, 0.94-0.97 at 32 000 on one). The same bits
+  // one thread, 0.99-1.06 at 32 000 on two (in two hours), 0.94-0.97 at 32 000 on one). The same bits
   // either way.
   std::size_t drift_zeroes_forces_up_to = 16384;
 };
