@@ -4,6 +4,8 @@
 // kernels. Reported as particle-steps per second (items_per_second).
 #include <benchmark/benchmark.h>
 
+#include <chrono>
+
 #include "enskog/app/run_simulation.hpp"
 #include "enskog/drive/random_acceleration_driver.hpp"
 #include "enskog/drive/rescale_driver.hpp"
@@ -38,6 +40,31 @@ void BM_Step(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * 100 * static_cast<std::int64_t>(n));
 }
 BENCHMARK(BM_Step)->Args({500, 1})->Args({32000, 1})->Args({32000, 2})->Unit(benchmark::kMillisecond);
+
+// The steps of examples/paper_dense_inelastic.toml (50 000 of equilibration, then 350 000
+// timed, 100 at a time as the run samples), on one thread with no observer: the same
+// trajectory `enskog run` makes of that file, so that bench/run_overhead.sh compares the
+// two on the same work. BM_Step times whatever stretch after the first 2000 steps fits
+// its minimum time, which on a faster CPU is a later, less crowded state.
+void BM_PaperRunSteps(benchmark::State& state) {
+  constexpr std::uint64_t equilibration = 50000, measured = 350000, sample_every = 100;
+  for (auto _ : state) {
+    System s = paper_system(500);
+    RescaleDriver rescale(1.0);
+    SoftEngineSettings settings;
+    settings.max_overlap = 0.05 * s.diameter;  // the run's default check, run.max_overlap
+    SoftSphereEngine engine(s, paper_law(s), settings, rescale);
+    // In the run's pieces: each advance() ends with the velocities at full steps, so
+    // other pieces would round differently and leave the trajectory.
+    for (std::uint64_t step = 0; step < equilibration; step += sample_every) engine.advance(sample_every);
+    const auto start = std::chrono::steady_clock::now();
+    for (std::uint64_t step = 0; step < measured; step += sample_every) engine.advance(sample_every);
+    state.SetIterationTime(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+    if (engine.instability().found) state.SkipWithError("the paper's system went unstable");
+  }
+  state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(measured * 500));
+}
+BENCHMARK(BM_PaperRunSteps)->Iterations(1)->UseManualTime()->Unit(benchmark::kMillisecond);
 
 // The amplitude the random-acceleration driver tunes to on the paper's system at N = 500
 // (bench/drive_speed.sh's run: summary.json's driver amplitude, 108.55, with T = 0.997),

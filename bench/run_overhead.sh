@@ -3,8 +3,8 @@
 # sampling and measurements against the bare engine's benchmark, side by side on one
 # core, alternating.
 #   soft: the paper's system (examples/paper_dense_inelastic.toml: N = 500, phi = 0.54,
-#         e = 0.9, rescaling, 5e4 + 3.5e5 steps) against enskog_bench's BM_Step/500/1
-#         (the same system and law, advanced without observers);
+#         e = 0.9, rescaling, 5e4 + 3.5e5 steps) against enskog_bench's BM_PaperRunSteps
+#         (the same steps of the same trajectory, bit for bit, without observers);
 #   hard: examples/hard_spheres.toml from an FCC start for 5000 time units (N = 500,
 #         phi = 0.3, e = 1, no driver) against enskog_edmd_bench 500 0.3 5e6 2.0.
 # Prints the best of REPEATS (default 3) runs of each, their ratio and the median of
@@ -29,8 +29,8 @@ soft_run() {
   field "$work/soft/summary.json" particle_steps_per_second
 }
 soft_bare() {
-  ${pin[@]+"${pin[@]}"} "$build/bench/enskog_bench" --benchmark_filter='BM_Step/500/1$' --benchmark_min_time=3 \
-    --benchmark_format=json | python3 -c "import json, sys; print(json.load(sys.stdin)['benchmarks'][0]['items_per_second'])"
+  ${pin[@]+"${pin[@]}"} "$build/bench/enskog_bench" --benchmark_filter='BM_PaperRunSteps' --benchmark_format=json \
+    | python3 -c "import json, sys; print(json.load(sys.stdin)['benchmarks'][0]['items_per_second'])"
 }
 hard_run() {
   ${pin[@]+"${pin[@]}"} "$build/enskog" run "$root/examples/hard_spheres.toml" --out "$work/hard" --force --quiet \
