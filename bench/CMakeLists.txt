@@ -3,5 +3,7 @@
 find_package(benchmark REQUIRED)
 add_executable(enskog_bench bench_step.cpp)
 target_link_libraries(enskog_bench PRIVATE enskog_lib benchmark::benchmark)
+# BM_PaperRunSteps reads examples/paper_dense_inelastic.toml.
+target_compile_definitions(enskog_bench PRIVATE ENSKOG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_executable(enskog_edmd_bench bench_edmd.cpp)
 target_link_libraries(enskog_edmd_bench PRIVATE enskog_lib)

@@ -4,9 +4,11 @@
 // kernels. Reported as particle-steps per second (items_per_second).
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <chrono>
 
 #include "enskog/app/run_simulation.hpp"
+#include "enskog/config/run_config.hpp"
 #include "enskog/drive/random_acceleration_driver.hpp"
 #include "enskog/drive/rescale_driver.hpp"
 #include "enskog/init/initial_state.hpp"
@@ -41,28 +43,48 @@ void BM_Step(benchmark::State& state) {
 }
 BENCHMARK(BM_Step)->Args({500, 1})->Args({32000, 1})->Args({32000, 2})->Unit(benchmark::kMillisecond);
 
-// The steps of examples/paper_dense_inelastic.toml (50 000 of equilibration, then 350 000
-// timed, 100 at a time as the run samples), on one thread with no observer: the same
-// trajectory `enskog run` makes of that file, so that bench/run_overhead.sh compares the
-// two on the same work. BM_Step times whatever stretch after the first 2000 steps fits
-// its minimum time, which on a faster CPU is a later, less crowded state.
+// The steps `enskog run examples/paper_dense_inelastic.toml` makes (its equilibration,
+// then its measured steps timed, in pieces of run.sample_every as the run samples), from
+// the same start with the same settings, on one thread with no observer: the same
+// trajectory bit for bit, so that bench/run_overhead.sh compares the two on the same
+// work. BM_Step times whatever stretch after the first 2000 steps fits its minimum time,
+// which on a faster CPU is a later, less crowded state.
 void BM_PaperRunSteps(benchmark::State& state) {
-  constexpr std::uint64_t equilibration = 50000, measured = 350000, sample_every = 100;
+  const RunConfig config = load_run_config(ENSKOG_SOURCE_DIR "/examples/paper_dense_inelastic.toml");
+  if (config.drive.kind != "rescale" || config.run.threads != 1) {
+    state.SkipWithError("examples/paper_dense_inelastic.toml no longer rescales on one thread");
+    return;
+  }
+  const auto equilibration = static_cast<std::uint64_t>(config.run.equilibration_steps);
+  const auto measured = static_cast<std::uint64_t>(config.run.steps);
+  const auto every = static_cast<std::uint64_t>(config.run.sample_every);
+  // The run's pieces: each advance() ends with the velocities at full steps, so other
+  // pieces would round differently and leave the trajectory.
+  const auto advance = [&](SoftSphereEngine& engine, std::uint64_t from, std::uint64_t to) {
+    for (std::uint64_t step = from; step < to;) {
+      std::uint64_t next = std::min(to, (step / every + 1) * every);
+      if (step < equilibration) next = std::min(next, equilibration);
+      engine.advance(next - step);
+      step = next;
+    }
+  };
+  std::size_t n = 0;
   for (auto _ : state) {
-    System s = paper_system(500);
-    RescaleDriver rescale(1.0);
+    System s = initial_system(config);
+    n = s.size();
+    RescaleDriver rescale(config.drive.temperature);
     SoftEngineSettings settings;
-    settings.max_overlap = 0.05 * s.diameter;  // the run's default check, run.max_overlap
-    SoftSphereEngine engine(s, paper_law(s), settings, rescale);
-    // In the run's pieces: each advance() ends with the velocities at full steps, so
-    // other pieces would round differently and leave the trajectory.
-    for (std::uint64_t step = 0; step < equilibration; step += sample_every) engine.advance(sample_every);
+    settings.dt = config.run.dt;
+    settings.skin = config.run.skin;
+    settings.max_overlap = config.run.max_overlap * s.diameter;
+    SoftSphereEngine engine(s, make_contact_law(config.contact, s.mass, s.diameter), settings, rescale);
+    advance(engine, 0, equilibration);
     const auto start = std::chrono::steady_clock::now();
-    for (std::uint64_t step = 0; step < measured; step += sample_every) engine.advance(sample_every);
+    advance(engine, equilibration, equilibration + measured);
     state.SetIterationTime(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
     if (engine.instability().found) state.SkipWithError("the paper's system went unstable");
   }
-  state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(measured * 500));
+  state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(measured * n));
 }
 BENCHMARK(BM_PaperRunSteps)->Iterations(1)->UseManualTime()->Unit(benchmark::kMillisecond);
 
