@@ -29,7 +29,10 @@ twister=$src/Single/mt19937ar.c
 [[ -f $twister ]] || { echo "no mt19937ar.c under $src/Single or $src/Grow" >&2; exit 1; }
 repeats=${REPEATS:-3}
 collisions=${COLLISIONS:-4e6}
+# shellcheck source=pin_cpu.sh
 source "$here/pin_cpu.sh"
+# shellcheck source=median.sh
+source "$here/median.sh"
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 
@@ -76,19 +79,16 @@ for point in "${points[@]}"; do
   t2=$(awk -v t1="$t1" -v c="$collisions" -v n="$n" -v r="$per_time" 'BEGIN { printf "%.6g", t1 + c / (n * r) }')
   short=$(build_theirs "$n" "$phi" "$t1")
   long=$(build_theirs "$n" "$phi" "$t2")
-  ours_all=() theirs_all=()
+  best_ours=0 best_theirs=0 ratios=()
   for ((r = 0; r < repeats; r++)); do
-    ours_all+=("$(${pin[@]+"${pin[@]}"} "$bench" "$n" "$phi" "$collisions" default | awk '{ print $6 }')")
+    ours=$(${pin[@]+"${pin[@]}"} "$bench" "$n" "$phi" "$collisions" default | awk '{ print $6 }')
     read -r c1 w1 <<<"$(run_theirs "$short")"
     read -r c2 w2 <<<"$(run_theirs "$long")"
-    theirs_all+=("$(awk -v c1="$c1" -v c2="$c2" -v w1="$w1" -v w2="$w2" 'BEGIN { printf "%.6g", (c2 - c1) / (w2 - w1) }')")
+    theirs=$(awk -v c1="$c1" -v c2="$c2" -v w1="$w1" -v w2="$w2" 'BEGIN { printf "%.6g", (c2 - c1) / (w2 - w1) }')
+    ratios+=("$(awk -v a="$ours" -v b="$theirs" 'BEGIN { print a / b }')")
+    best_ours=$(awk -v x="$best_ours" -v y="$ours" 'BEGIN { print (y > x) ? y : x }')
+    best_theirs=$(awk -v x="$best_theirs" -v y="$theirs" 'BEGIN { print (y > x) ? y : x }')
   done
-  awk -v n="$n" -v phi="$phi" -v ours="${ours_all[*]}" -v theirs="${theirs_all[*]}" 'BEGIN {
-    k = split(ours, a, " "); split(theirs, b, " ")
-    best_a = 0; best_b = 0
-    for (i = 1; i <= k; i++) { if (a[i] > best_a) best_a = a[i]; if (b[i] > best_b) best_b = b[i]; q[i] = a[i] / b[i] }
-    for (i = 1; i <= k; i++) for (j = i + 1; j <= k; j++) if (q[j] < q[i]) { t = q[i]; q[i] = q[j]; q[j] = t }
-    median = k % 2 ? q[(k + 1) / 2] : 0.5 * (q[k / 2] + q[k / 2 + 1])
-    printf "%6d %5.2f %14.4g %14.4g %7.3f %13.3f\n", n, phi, best_a, best_b, best_a / best_b, median
-  }'
+  printf "%6d %5.2f %14.4g %14.4g %7.3f %13.3f\n" "$n" "$phi" "$best_ours" "$best_theirs" \
+    "$(awk -v a="$best_ours" -v b="$best_theirs" 'BEGIN { print a / b }')" "$(median "${ratios[@]}")"
 done
