@@ -9,6 +9,7 @@
 
 #include "enskog/app/run_simulation.hpp"
 #include "enskog/config/run_config.hpp"
+#include "enskog/core/error.hpp"
 #include "enskog/drive/random_acceleration_driver.hpp"
 #include "enskog/drive/rescale_driver.hpp"
 #include "enskog/init/initial_state.hpp"
@@ -50,7 +51,13 @@ BENCHMARK(BM_Step)->Args({500, 1})->Args({32000, 1})->Args({32000, 2})->Unit(ben
 // work. BM_Step times whatever stretch after the first 2000 steps fits its minimum time,
 // which on a faster CPU is a later, less crowded state.
 void BM_PaperRunSteps(benchmark::State& state) {
-  const RunConfig config = load_run_config(ENSKOG_SOURCE_DIR "/examples/paper_dense_inelastic.toml");
+  RunConfig config;
+  try {
+    config = load_run_config(ENSKOG_SOURCE_DIR "/examples/paper_dense_inelastic.toml");
+  } catch (const Error& e) {
+    state.SkipWithError(e.what());
+    return;
+  }
   if (config.drive.kind != "rescale" || config.run.threads != 1) {
     state.SkipWithError("examples/paper_dense_inelastic.toml no longer rescales on one thread");
     return;
