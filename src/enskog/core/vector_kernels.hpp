@@ -26,11 +26,10 @@ enum class VectorKernels { baseline, avx512_256, avx512 };
 
 // What the environment variable ENSKOG_SIMD asks for: "auto" (or unset), "baseline",
 // "avx512_256" or "avx512". auto takes avx512 on AMD CPUs of family 1Ah (Zen 5) and
-// later, where it was measured the fastest (random acceleration at N = 500 0.83-0.85 of
-// rescaling, avx512_256 0.79-0.80, baseline 0.74-0.75), avx512_256 on other CPUs with
-// AVX-512: Zen 4 runs 512-bit vectors in two halves, and Intel's server CPUs can lower
-// the core's clock after 512-bit arithmetic. Throws Error for another value, or for an
-// AVX-512 choice on a CPU or build without it.
+// later, where it was measured the fastest (the figures: docs/building.md), avx512_256 on
+// other CPUs with AVX-512: Zen 4 runs 512-bit vectors in two halves, and Intel's server
+// CPUs can lower the core's clock after 512-bit arithmetic. Throws Error for another
+// value, or for an AVX-512 choice on a CPU or build without it.
 VectorKernels vector_kernels_from(const std::string& setting);
 
 // The kernels this process runs: ENSKOG_SIMD's choice, read at the first call.
