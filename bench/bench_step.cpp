@@ -4,7 +4,6 @@
 // kernels. Reported as particle-steps per second (items_per_second).
 #include <benchmark/benchmark.h>
 
-#include <algorithm>
 #include <chrono>
 
 #include "enskog/app/run_simulation.hpp"
@@ -65,12 +64,10 @@ void BM_PaperRunSteps(benchmark::State& state) {
   const auto equilibration = static_cast<std::uint64_t>(config.run.equilibration_steps);
   const auto measured = static_cast<std::uint64_t>(config.run.steps);
   const auto every = static_cast<std::uint64_t>(config.run.sample_every);
-  // The run's pieces: each advance() ends with the velocities at full steps, so other
-  // pieces would round differently and leave the trajectory.
+  // In the run's pieces (other pieces would round differently and leave the trajectory).
   const auto advance = [&](SoftSphereEngine& engine, std::uint64_t from, std::uint64_t to) {
     for (std::uint64_t step = from; step < to;) {
-      std::uint64_t next = std::min(to, (step / every + 1) * every);
-      if (step < equilibration) next = std::min(next, equilibration);
+      const std::uint64_t next = next_soft_stop(step, every, equilibration, to);
       engine.advance(next - step);
       step = next;
     }

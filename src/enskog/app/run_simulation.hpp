@@ -3,6 +3,8 @@
 // (config.toml, timeseries.csv, summary.json, histograms, rdf.csv).
 #pragma once
 
+#include <algorithm>
+#include <cstdint>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -24,6 +26,17 @@ struct RunOptions {
 // velocities from the init file or Maxwellian at drive.temperature), before the
 // engine's first force evaluation; `enskog export lammps` writes the same state.
 System initial_system(const RunConfig& config);
+
+// Where a soft run's loop stops next from step: the next sample (a multiple of every) or
+// the end of equilibration, whichever comes first, and at most total. The engine's
+// advance() ends each piece with the velocities at full steps, so these pieces are part
+// of the trajectory's bits.
+[[nodiscard]] inline std::uint64_t next_soft_stop(std::uint64_t step, std::uint64_t every, std::uint64_t equilibration,
+                                                  std::uint64_t total) {
+  std::uint64_t next = std::min(total, (step / every + 1) * every);
+  if (step < equilibration) next = std::min(next, equilibration);
+  return next;
+}
 
 // Returns the summary that was written to out_dir/summary.json. With options.resume the
 // run continues from out_dir/checkpoint.bin, which must have been written with config.

@@ -11,6 +11,7 @@
 #include "enskog/app/model_registry.hpp"
 #include "enskog/app/progress.hpp"
 #include "enskog/app/run_checkpoint.hpp"
+#include "enskog/app/run_simulation.hpp"
 #include "enskog/app/thread_count.hpp"
 #include "enskog/core/error.hpp"
 #include "enskog/core/vector_kernels.hpp"
@@ -138,10 +139,8 @@ void run_soft_model(RunContext& ctx) {
     engine.save_state(out);
   };
   RunCheckpointer checkpoints(ctx, static_cast<double>(config.run.checkpoint_every), static_cast<double>(step));
-  // Advance to the next sample or to the end of equilibration, whichever comes first.
   while (step < total) {
-    std::uint64_t next = std::min(total, (step / every + 1) * every);
-    if (step < equilibration) next = std::min(next, equilibration);
+    const std::uint64_t next = next_soft_stop(step, every, equilibration, total);
     engine.advance(next - step);
     if (const SoftInstability& bad = engine.instability(); bad.found) throw_instability(bad, system.diameter, config);
     step = next;

@@ -3,10 +3,9 @@
 // multiple of 128 bytes for each allocation, instead of wherever the heap puts it (the
 // same offset for every array of one size, or 4016 bytes apart at N = 500). The same
 // index of different arrays then falls on different cache sets and page offsets, which
-// the core's check of loads against pending stores compares. A scratch copy of the drift
-// loop ran 0.62 ns a particle at N = 500 with these offsets against 0.91 with the heap's,
-// and 1.12 at N = 32 000 against 1.21-1.45; BM_Step/500/1 1.08 times as fast (AMD EPYC,
-// Zen 5). reorder_particles writes back in place, so the arrays keep their offsets.
+// the core's check of loads against pending stores compares (the drift loop's and the
+// step's figures: docs/performance.md). reorder_particles writes back in place, so the
+// arrays keep their offsets.
 #pragma once
 
 #include <atomic>

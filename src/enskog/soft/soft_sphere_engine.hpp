@@ -38,10 +38,8 @@ struct SoftEngineSettings {
   // Where a thread's chunk holds at most this many particles, the drift zeroes each force
   // as it reads it for the last time, for the pair loop to add the new one to; above, the
   // pair loop clears its block first, a pass of its own, which is then faster: it leaves
-  // the forces in the core's cache for the loop (AMD EPYC, Zen 5, 1 MB of L2 a core:
-  // zeroed in the drift, 1.04 times as fast at N = 500, 1.02-1.03 at 4000 and 13 500 on
-  // one thread, 0.99-1.06 at 32 000 on two (in two hours), 0.94-0.97 at 32 000 on one). The same bits
-  // either way.
+  // the forces in the core's cache for the loop (measured on AMD EPYC, Zen 5:
+  // docs/performance.md). The same bits either way.
   std::size_t drift_zeroes_forces_up_to = 16384;
 };
 
