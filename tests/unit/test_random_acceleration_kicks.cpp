@@ -20,6 +20,15 @@
 namespace enskog {
 namespace {
 
+// The next word of every lane.
+std::vector<std::uint32_t> next_row(XoshiroLanes& lanes) {
+  std::vector<std::uint32_t> row(xoshiro_lane_count);
+  for (std::size_t k = 0; k < xoshiro_lane_count; ++k) {
+    row[k] = xoshiro_next(lanes.s[0][k], lanes.s[1][k], lanes.s[2][k], lanes.s[3][k]);
+  }
+  return row;
+}
+
 // The lanes the kicks are drawn from are xoshiro128++, each drawing the reference
 // implementation's sequence: every lane set to the state (1, 2, 3, 4) gives its ten
 // first outputs.
@@ -30,30 +39,57 @@ TEST(RandomAccelerationKicks, RandomBitsAreSixteenXoshiroLanes) {
   for (std::size_t k = 0; k < xoshiro_lane_count; ++k) text += "1 2 3 4\n";
   XoshiroLanes lanes;
   ASSERT_TRUE(set_xoshiro_lanes_state(lanes, text));
-  std::vector<std::uint32_t> bits(xoshiro_lane_count * expected.size());
-  fill_random_bits(lanes, bits.data(), bits.size());
   for (std::size_t b = 0; b < expected.size(); ++b) {
+    const std::vector<std::uint32_t> row = next_row(lanes);
     for (std::size_t k = 0; k < xoshiro_lane_count; ++k) {
-      ASSERT_EQ(bits[b * xoshiro_lane_count + k], static_cast<std::uint32_t>(expected[b])) << k << " " << b;
+      ASSERT_EQ(row[k], static_cast<std::uint32_t>(expected[b])) << k << " " << b;
     }
   }
   // Seeded lanes differ from one another, the state round-trips through its text, and a
   // damaged text (a lane short, or a state of zeros) is refused.
   XoshiroLanes seeded = make_xoshiro_lanes(7, RngStream::driver);
-  std::vector<std::uint32_t> a(64), c(64);
-  fill_random_bits(seeded, a.data(), a.size());
+  const std::vector<std::uint32_t> a = next_row(seeded);
   for (std::size_t k = 1; k < xoshiro_lane_count; ++k) EXPECT_NE(a[k], a[0]);
   XoshiroLanes copy = make_xoshiro_lanes(1, RngStream::driver);
   ASSERT_TRUE(set_xoshiro_lanes_state(copy, xoshiro_lanes_state(seeded)));
-  fill_random_bits(seeded, a.data(), a.size());
-  fill_random_bits(copy, c.data(), c.size());
-  EXPECT_EQ(a, c);
+  EXPECT_EQ(next_row(seeded), next_row(copy));
   EXPECT_FALSE(set_xoshiro_lanes_state(copy, "1 2 3 4\n"));
   std::string zeros = xoshiro_lanes_state(seeded);
   zeros.replace(0, zeros.find('\n'), "0 0 0 0");
   EXPECT_FALSE(set_xoshiro_lanes_state(copy, zeros));
   EXPECT_NE(rng_lane_stream_id(RngStream::driver, 0), static_cast<std::uint64_t>(RngStream::positions));
-  EXPECT_THROW(fill_random_bits(copy, a.data(), 8), Error);
+}
+
+// Particle 16 b + k's kick takes lane k's words 3b (R) and 3b + 1 (u_z) and 3b + 2 (the
+// azimuth): its z component is u_z R on R's grid and its length is |R|, to a float's
+// roundings; the particles that fill the last row are not kicked, and the next step
+// takes the next words.
+TEST(RandomAccelerationKicks, EachParticleTakesItsLanesWords) {
+  const std::size_t n = 37;  // two whole rows and five
+  System s = make_positions("random", n, 0.1, 2.0, 5);
+  RandomAccelerationSettings settings;
+  settings.amplitude = 1.0;
+  settings.seed = 23;
+  RandomAccelerationDriver driver(settings);
+  XoshiroLanes lanes = make_xoshiro_lanes(settings.seed, RngStream::driver);
+  for (int step = 0; step < 2; ++step) {
+    const VelocityKicks* kicks = driver.velocity_kicks(s, 1.0, 1.0);
+    ASSERT_NE(kicks, nullptr);
+    ASSERT_GE(kicks->dvz.size(), 48U);
+    for (std::size_t b = 0; b < 3; ++b) {
+      const std::vector<std::uint32_t> r_words = next_row(lanes);
+      const std::vector<std::uint32_t> z_words = next_row(lanes);
+      next_row(lanes);
+      for (std::size_t k = 0; k < xoshiro_lane_count; ++k) {
+        const std::size_t i = b * xoshiro_lane_count + k;
+        const std::int32_t r = i < n ? static_cast<std::int32_t>(r_words[k]) >> 8 : 0;
+        const float uz = static_cast<float>(static_cast<std::int32_t>(z_words[k]) >> 8) * 0x1.0p-23F;
+        EXPECT_EQ(kicks->dvz[i], std::lrint(uz * static_cast<float>(r))) << step << " " << i;
+        const double x = kicks->dvx[i], y = kicks->dvy[i], z = kicks->dvz[i];
+        EXPECT_NEAR(std::sqrt(x * x + y * y + z * z), std::abs(static_cast<double>(r)), 2.0) << step << " " << i;
+      }
+    }
+  }
 }
 
 // The azimuth's sine and cosine, from a single-precision polynomial, against libm's in

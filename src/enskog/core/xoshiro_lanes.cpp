@@ -2,9 +2,6 @@
 
 #include <sstream>
 
-#include "enskog/core/error.hpp"
-#include "enskog/core/vector_kernels.hpp"
-
 namespace enskog {
 
 XoshiroLanes make_xoshiro_lanes(std::uint64_t seed, RngStream stream) {
@@ -16,59 +13,6 @@ XoshiroLanes make_xoshiro_lanes(std::uint64_t seed, RngStream stream) {
     if (any == 0) lanes.s[0][k] = 1;
   }
   return lanes;
-}
-
-namespace {
-inline std::uint32_t rotl(std::uint32_t x, int k) { return (x << k) | (x >> (32 - k)); }
-}  // namespace
-
-namespace {
-
-[[gnu::always_inline]] inline void fill_lanes(XoshiroLanes& lanes, std::uint32_t* __restrict out, std::size_t count) {
-  XoshiroLanes local = lanes;  // in registers, not written back after every draw
-  auto& [s0, s1, s2, s3] = local.s;
-  for (std::size_t b = 0; b < count; b += xoshiro_lane_count) {
-    for (std::size_t k = 0; k < xoshiro_lane_count; ++k) {
-      out[b + k] = rotl(s0[k] + s3[k], 7) + s0[k];
-      const std::uint32_t t = s1[k] << 9;
-      s2[k] ^= s0[k];
-      s3[k] ^= s1[k];
-      s1[k] ^= s2[k];
-      s0[k] ^= s3[k];
-      s2[k] ^= t;
-      s3[k] = rotl(s3[k], 11);
-    }
-  }
-  lanes = local;
-}
-
-void fill_baseline(XoshiroLanes& lanes, std::uint32_t* out, std::size_t count) { fill_lanes(lanes, out, count); }
-
-#if ENSKOG_AVX512_KERNELS
-ENSKOG_AVX512_256_KERNEL void fill_avx512_256(XoshiroLanes& lanes, std::uint32_t* out, std::size_t count) {
-  fill_lanes(lanes, out, count);
-}
-// All sixteen lanes in one register per state word.
-ENSKOG_AVX512_KERNEL void fill_avx512(XoshiroLanes& lanes, std::uint32_t* out, std::size_t count) {
-  fill_lanes(lanes, out, count);
-}
-#endif
-
-}  // namespace
-
-void fill_random_bits(XoshiroLanes& lanes, std::uint32_t* out, std::size_t count) {
-  if (count % xoshiro_lane_count != 0) throw Error("fill_random_bits: the count must be a multiple of the lanes");
-#if ENSKOG_AVX512_KERNELS
-  switch (vector_kernels()) {
-    case VectorKernels::avx512:
-      return fill_avx512(lanes, out, count);
-    case VectorKernels::avx512_256:
-      return fill_avx512_256(lanes, out, count);
-    case VectorKernels::baseline:
-      break;
-  }
-#endif
-  fill_baseline(lanes, out, count);
 }
 
 std::string xoshiro_lanes_state(const XoshiroLanes& lanes) {

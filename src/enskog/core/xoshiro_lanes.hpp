@@ -1,10 +1,10 @@
 // Random bits in bulk from sixteen xoshiro128++ generators (Blackman & Vigna, ACM Trans.
 // Math. Softw. 47, 36 (2021)) stepped side by side. A step of xoshiro128++ is adds,
 // shifts, rotations and xors of 32-bit words, so the compiler keeps the sixteen states
-// in vector registers and draws sixteen words at once; pcg32, the project's generator
-// elsewhere, needs 64-bit multiplies that AVX2 has no vector form of. Each lane has a
-// period of 2^128 - 1 and passes BigCrush (the authors' tests). out[16 b + k] is the b-th
-// word of lane k.
+// in vector registers and draws sixteen words at once, inside the loop that uses them;
+// pcg32, the project's generator elsewhere, needs 64-bit multiplies that AVX2 has no
+// vector form of. Each lane has a period of 2^128 - 1 and passes BigCrush (the authors'
+// tests).
 #pragma once
 
 #include <array>
@@ -32,9 +32,21 @@ inline std::uint64_t rng_lane_stream_id(RngStream stream, std::size_t lane) {
   return 256U * static_cast<std::uint64_t>(stream) + lane;
 }
 
-// Fills out[0, count) with random 32-bit words; count must be a multiple of
-// xoshiro_lane_count.
-void fill_random_bits(XoshiroLanes& lanes, std::uint32_t* out, std::size_t count);
+// One step of one lane: its next word, from its four state words (a loop over the lanes
+// that calls this vectorises, sixteen lanes in one register per state word).
+[[gnu::always_inline]] inline std::uint32_t xoshiro_next(std::uint32_t& s0, std::uint32_t& s1, std::uint32_t& s2,
+                                                         std::uint32_t& s3) {
+  const auto rotl = [](std::uint32_t x, int k) { return (x << k) | (x >> (32 - k)); };
+  const std::uint32_t out = rotl(s0 + s3, 7) + s0;
+  const std::uint32_t t = s1 << 9;
+  s2 ^= s0;
+  s3 ^= s1;
+  s1 ^= s2;
+  s0 ^= s3;
+  s2 ^= t;
+  s3 = rotl(s3, 11);
+  return out;
+}
 
 // Every lane's state as text (one lane per line, its four words in decimal), for
 // checkpoints; false if text is not sixteen such lines, none all zeros.

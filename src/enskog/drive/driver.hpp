@@ -15,10 +15,11 @@
 
 namespace enskog {
 
-// One velocity change per particle, scale dv_i - mean: three arrays of the system's size
-// in units of scale, and their mean, which whoever adds the kicks subtracts (a pass of its
-// own less). The dv_i are integers (fixed point, 32 bits): half what doubles would make
-// the pass read, and their sums, of which the mean is made, are exact.
+// One velocity change per particle, scale dv_i - mean: three arrays (of at least the
+// system's size; the entries past it are zero) in units of scale, and their mean, which
+// whoever adds the kicks subtracts (a pass of its own less). The dv_i are integers
+// (fixed point, 32 bits): half what doubles would make the pass read, and their sums, of
+// which the mean is made, are exact.
 struct VelocityKicks {
   std::vector<std::int32_t> dvx, dvy, dvz;
   double scale = 1.0;

@@ -43,109 +43,136 @@ inline std::int32_t round_to_int(float x) {
 #endif
 }
 
-// Particles per block: the block's integer sums of |dv| <= 2^23 stay within 2^30, and
-// those of R^2 <= 2^46 within 2^53, exact.
-inline constexpr std::size_t kick_block = 128;
+// Rows of sixteen particles whose sums each lane keeps in 32 bits: 128 components of
+// |dv| <= 2^23 stay within 2^30, exact.
+inline constexpr std::size_t rows_per_sum = 128;
 
-struct KickBlockSums {
-  std::int32_t x = 0, y = 0, z = 0;
-  std::int64_t square = 0;  // of R^2 in units of 2^-46: 128 of at most 2^46
+// One particle's kick dv = R u, in units of the kick a dt 2^-23, from its three words: R
+// from the first (0 where the particle is not kicked); u by Archimedes' theorem, its z
+// uniform in [-1, 1) (the second) and its azimuth uniform (the third: its top two bits a
+// quarter turn, the next 24 an angle t in [-pi/4, pi/4), whose sine and cosine a
+// polynomial gives). Single precision (24 bits of each draw) does the work of eight
+// particles per AVX2 instruction; 24 bits resolve the law as finely as any run samples
+// it. No draw is rejected, so a loop over particles has no branch and vectorises.
+struct Kick {
+  std::int32_t x, y, z;
+  float r;  // R in units of 2^-23
 };
-
-// dv = R u, in units of the kick a dt 2^-23, from three words per particle, and their
-// sums: R from r_bits; u by Archimedes' theorem, its z uniform in [-1, 1) (z_bits) and
-// its azimuth uniform (phi_bits: the top two bits a quarter turn, the next 24 an angle t
-// in [-pi/4, pi/4), whose sine and cosine a polynomial gives). |dv|^2 is summed as R^2:
-// |u| = 1 to a float's rounding, and R^2 is an integer on R's grid, so its sum is exact
-// in any order and vector width. Single precision (24 bits of each draw) does the work
-// of eight particles per AVX2 instruction; 24 bits resolve the law as finely as any run
-// samples it. No draw is rejected, so the loop has no branch and vectorises.
-[[gnu::always_inline]] inline KickBlockSums kick_block_from_bits(
-    std::size_t begin, std::size_t end, const std::uint32_t* __restrict r_bits, const std::uint32_t* __restrict z_bits,
-    const std::uint32_t* __restrict phi_bits, std::int32_t* __restrict dvx, std::int32_t* __restrict dvy,
-    std::int32_t* __restrict dvz) {
+[[gnu::always_inline]] inline Kick kick_from_words(std::uint32_t r_bits, std::uint32_t z_bits, std::uint32_t w,
+                                                   bool kicked) {
   constexpr float angle_unit = 0x1.0p-23F * std::numbers::pi_v<float> / 4.0F;
-  std::int32_t sx = 0, sy = 0, sz = 0;
-  std::int64_t sq = 0;
-#pragma omp simd reduction(+ : sx, sy, sz, sq)
-  for (std::size_t i = begin; i < end; ++i) {
-    const std::int32_t r24 = top24(r_bits[i]);
-    // R in units of 2^-23 (so the kick too: scaling by a power of two commutes with every
-    // rounding below, this is R u rounded to the grid, computed without the two scalings).
-    const float r = static_cast<float>(r24);
-    const float uz = symmetric24(z_bits[i]);
-    const std::uint32_t w = phi_bits[i];
-    const SinCosF t = quarter_sincos(static_cast<float>(static_cast<std::int32_t>(w << 2U) >> 8) * angle_unit);
-    // Turned by q = w >> 30 quarter turns: (c, s), (-s, c), (-c, -s), (s, -c).
-    const bool odd = (w & 0x40000000U) != 0;
-    const float ux = odd ? -t.sin : t.cos;
-    const float uy = odd ? t.cos : t.sin;
-    // Two more quarter turns where w's top bit is set: the sign of rho is that bit.
-    const float rho =
-        std::bit_cast<float>(std::bit_cast<std::uint32_t>(std::sqrt(1.0F - uz * uz) * r) ^ (w & 0x80000000U));
-    const std::int32_t x = round_to_int(rho * ux), y = round_to_int(rho * uy), z = round_to_int(uz * r);
-    dvx[i] = x;
-    dvy[i] = y;
-    dvz[i] = z;
-    sx += x;
-    sy += y;
-    sz += z;
-    sq += static_cast<std::int64_t>(r24) * r24;
-  }
-  return {sx, sy, sz, sq};
+  // R in units of 2^-23 (so the kick too: scaling by a power of two commutes with every
+  // rounding below, this is R u rounded to the grid, without the two scalings).
+  const float r = static_cast<float>(top24(r_bits) & -static_cast<std::int32_t>(kicked));
+  const float uz = symmetric24(z_bits);
+  const SinCosF t = quarter_sincos(static_cast<float>(static_cast<std::int32_t>(w << 2U) >> 8) * angle_unit);
+  // Turned by q = w >> 30 quarter turns: (c, s), (-s, c), (-c, -s), (s, -c).
+  const bool odd = (w & 0x40000000U) != 0;
+  const float ux = odd ? -t.sin : t.cos;
+  const float uy = odd ? t.cos : t.sin;
+  // Two more quarter turns where w's top bit is set: the sign of rho is that bit.
+  const float rho =
+      std::bit_cast<float>(std::bit_cast<std::uint32_t>(std::sqrt(1.0F - uz * uz) * r) ^ (w & 0x80000000U));
+  return {round_to_int(rho * ux), round_to_int(rho * uy), round_to_int(uz * r), r};
 }
 
-// The kicks of all n particles, in units of 2^-23 (their sums too).
-[[gnu::always_inline]] inline KickSums kicks_from_bits(std::size_t n, const std::uint32_t* r_bits,
-                                                       const std::uint32_t* z_bits, const std::uint32_t* phi_bits,
-                                                       std::int32_t* dvx, std::int32_t* dvy, std::int32_t* dvz) {
-  std::int64_t sx = 0, sy = 0, sz = 0;
-  double sq = 0.0;
-  for (std::size_t begin = 0; begin < n; begin += kick_block) {
-    const KickBlockSums s =
-        kick_block_from_bits(begin, std::min(n, begin + kick_block), r_bits, z_bits, phi_bits, dvx, dvy, dvz);
-    sx += s.x;
-    sy += s.y;
-    sz += s.z;
-    sq += static_cast<double>(s.square);
+// The kicks of particles [0, n) (kick_from_words) and their sums. Particle 16 b + k
+// takes the words 3b, 3b + 1 and 3b + 2 of lane k. The lanes step inside the loop, so
+// their words never pass through memory; Width lanes at a time go through all the rows
+// (sixteen fill a 512-bit register per state word, eight a 256-bit one, and more would
+// spill). |dv|^2 is summed as R^2 (|u| = 1 to a float's rounding), in single precision
+// by each lane and then in double in the lanes' order, so every Width gives the same
+// bits. The particles of the last row past n are not kicked.
+template <std::size_t Width>
+[[gnu::always_inline]] inline KickSums kicks_from_lanes(std::size_t n, XoshiroLanes& lanes,
+                                                        std::int32_t* __restrict dvx, std::int32_t* __restrict dvy,
+                                                        std::int32_t* __restrict dvz) {
+  constexpr std::size_t lane_count = xoshiro_lane_count;
+  static_assert(lane_count % Width == 0);
+  std::int64_t tx = 0, ty = 0, tz = 0;
+  double lane_square[lane_count] = {};
+  const std::size_t rows = (n + lane_count - 1) / lane_count;
+  for (std::size_t lane0 = 0; lane0 < lane_count; lane0 += Width) {
+    std::uint32_t s0[Width], s1[Width], s2[Width], s3[Width];  // in registers for all the rows
+    for (std::size_t j = 0; j < Width; ++j) {
+      s0[j] = lanes.s[0][lane0 + j];
+      s1[j] = lanes.s[1][lane0 + j];
+      s2[j] = lanes.s[2][lane0 + j];
+      s3[j] = lanes.s[3][lane0 + j];
+    }
+    for (std::size_t first = 0; first < rows; first += rows_per_sum) {
+      std::int32_t sx[Width] = {}, sy[Width] = {}, sz[Width] = {};
+      float sq[Width] = {};
+      for (std::size_t b = first; b < std::min(rows, first + rows_per_sum); ++b) {
+        // Lanes j < filled hold particles.
+        const auto filled =
+            static_cast<std::int32_t>(std::min(lane_count, n - b * lane_count)) - static_cast<std::int32_t>(lane0);
+#pragma omp simd
+        for (std::size_t j = 0; j < Width; ++j) {
+          const std::uint32_t r_bits = xoshiro_next(s0[j], s1[j], s2[j], s3[j]);
+          const std::uint32_t z_bits = xoshiro_next(s0[j], s1[j], s2[j], s3[j]);
+          const std::uint32_t w = xoshiro_next(s0[j], s1[j], s2[j], s3[j]);
+          const Kick kick = kick_from_words(r_bits, z_bits, w, static_cast<std::int32_t>(j) < filled);
+          const std::size_t i = b * lane_count + lane0 + j;
+          dvx[i] = kick.x;
+          dvy[i] = kick.y;
+          dvz[i] = kick.z;
+          sx[j] += kick.x;
+          sy[j] += kick.y;
+          sz[j] += kick.z;
+          sq[j] += kick.r * kick.r;
+        }
+      }
+      for (std::size_t j = 0; j < Width; ++j) {
+        tx += sx[j];
+        ty += sy[j];
+        tz += sz[j];
+        lane_square[lane0 + j] += static_cast<double>(sq[j]);
+      }
+    }
+    for (std::size_t j = 0; j < Width; ++j) {
+      lanes.s[0][lane0 + j] = s0[j];
+      lanes.s[1][lane0 + j] = s1[j];
+      lanes.s[2][lane0 + j] = s2[j];
+      lanes.s[3][lane0 + j] = s3[j];
+    }
   }
-  return {{static_cast<double>(sx), static_cast<double>(sy), static_cast<double>(sz)}, sq};
+  double tq = 0.0;
+  for (const double q : lane_square) tq += q;
+  return {{static_cast<double>(tx), static_cast<double>(ty), static_cast<double>(tz)}, tq};
 }
 
-[[gnu::noinline]] KickSums kicks_baseline(std::size_t n, const std::uint32_t* r_bits, const std::uint32_t* z_bits,
-                                          const std::uint32_t* phi_bits, std::int32_t* dvx, std::int32_t* dvy,
+[[gnu::noinline]] KickSums kicks_baseline(std::size_t n, XoshiroLanes& lanes, std::int32_t* dvx, std::int32_t* dvy,
                                           std::int32_t* dvz) {
-  return kicks_from_bits(n, r_bits, z_bits, phi_bits, dvx, dvy, dvz);
+  return kicks_from_lanes<8>(n, lanes, dvx, dvy, dvz);
 }
 
 #if ENSKOG_AVX512_KERNELS
-[[gnu::noinline]] ENSKOG_AVX512_256_KERNEL KickSums kicks_avx512_256(std::size_t n, const std::uint32_t* r_bits,
-                                                                     const std::uint32_t* z_bits,
-                                                                     const std::uint32_t* phi_bits, std::int32_t* dvx,
-                                                                     std::int32_t* dvy, std::int32_t* dvz) {
-  return kicks_from_bits(n, r_bits, z_bits, phi_bits, dvx, dvy, dvz);
+[[gnu::noinline]] ENSKOG_AVX512_256_KERNEL KickSums kicks_avx512_256(std::size_t n, XoshiroLanes& lanes,
+                                                                     std::int32_t* dvx, std::int32_t* dvy,
+                                                                     std::int32_t* dvz) {
+  return kicks_from_lanes<8>(n, lanes, dvx, dvy, dvz);
 }
 // Sixteen particles per instruction (vector_kernels.hpp).
-[[gnu::noinline]] ENSKOG_AVX512_KERNEL KickSums kicks_avx512(std::size_t n, const std::uint32_t* r_bits,
-                                                             const std::uint32_t* z_bits, const std::uint32_t* phi_bits,
-                                                             std::int32_t* dvx, std::int32_t* dvy, std::int32_t* dvz) {
-  return kicks_from_bits(n, r_bits, z_bits, phi_bits, dvx, dvy, dvz);
+[[gnu::noinline]] ENSKOG_AVX512_KERNEL KickSums kicks_avx512(std::size_t n, XoshiroLanes& lanes, std::int32_t* dvx,
+                                                             std::int32_t* dvy, std::int32_t* dvz) {
+  return kicks_from_lanes<16>(n, lanes, dvx, dvy, dvz);
 }
 #endif
 
-KickSums draw_kicks_from_bits(std::size_t n, const std::uint32_t* r_bits, const std::uint32_t* z_bits,
-                              const std::uint32_t* phi_bits, std::int32_t* dvx, std::int32_t* dvy, std::int32_t* dvz) {
+KickSums draw_kicks_from_lanes(std::size_t n, XoshiroLanes& lanes, std::int32_t* dvx, std::int32_t* dvy,
+                               std::int32_t* dvz) {
 #if ENSKOG_AVX512_KERNELS
   switch (vector_kernels()) {
     case VectorKernels::avx512:
-      return kicks_avx512(n, r_bits, z_bits, phi_bits, dvx, dvy, dvz);
+      return kicks_avx512(n, lanes, dvx, dvy, dvz);
     case VectorKernels::avx512_256:
-      return kicks_avx512_256(n, r_bits, z_bits, phi_bits, dvx, dvy, dvz);
+      return kicks_avx512_256(n, lanes, dvx, dvy, dvz);
     case VectorKernels::baseline:
       break;
   }
 #endif
-  return kicks_baseline(n, r_bits, z_bits, phi_bits, dvx, dvy, dvz);
+  return kicks_baseline(n, lanes, dvx, dvy, dvz);
 }
 
 }  // namespace
@@ -153,18 +180,14 @@ KickSums draw_kicks_from_bits(std::size_t n, const std::uint32_t* r_bits, const 
 void RandomAccelerationDriver::draw_kicks(const System& system, double dt, double kinetic_energy) {
   const std::size_t n = system.size();
   if (tuning_) tune(n, dt, system.mass, kinetic_energy, system.box.sheared());
-  // Three words per particle: R, u_z, the azimuth; a stride of whole lane rounds.
-  const std::size_t stride = (n + xoshiro_lane_count - 1) / xoshiro_lane_count * xoshiro_lane_count;
-  if (bits_.size() != 3 * stride || kicks_.dvx.size() != n) {
-    bits_.resize(3 * stride);
-    kicks_.dvx.resize(n);
-    kicks_.dvy.resize(n);
-    kicks_.dvz.resize(n);
+  // Whole rows of sixteen: the last row's particles past n get no kick.
+  const std::size_t padded = (n + xoshiro_lane_count - 1) / xoshiro_lane_count * xoshiro_lane_count;
+  if (kicks_.dvx.size() != padded) {
+    kicks_.dvx.resize(padded);
+    kicks_.dvy.resize(padded);
+    kicks_.dvz.resize(padded);
   }
-  fill_random_bits(rng_, bits_.data(), bits_.size());
-  const std::uint32_t* bits = bits_.data();
-  const KickSums sums = draw_kicks_from_bits(n, bits, bits + stride, bits + 2 * stride, kicks_.dvx.data(),
-                                             kicks_.dvy.data(), kicks_.dvz.data());
+  const KickSums sums = draw_kicks_from_lanes(n, rng_, kicks_.dvx.data(), kicks_.dvy.data(), kicks_.dvz.data());
   const double kick = amplitude_ * dt;
   kicks_.scale = kick / static_cast<double>(fixed_unit);
   // The kicks add no momentum: whoever adds them subtracts their mean.

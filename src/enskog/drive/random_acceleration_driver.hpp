@@ -70,7 +70,6 @@ class RandomAccelerationDriver final : public Driver {
   double span_t15_ = 0.0;
   double amplitude_at_measurement_ = 0.0;
   VelocityKicks kicks_;
-  std::vector<std::uint32_t> bits_;  // scratch of draw_kicks: three random words per particle
 };
 
 }  // namespace enskog

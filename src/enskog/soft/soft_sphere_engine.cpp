@@ -72,10 +72,14 @@ template <bool Kicked, bool ZeroForces, bool Vector>
   const std::int32_t* __restrict dvy = kick.dvy;
   const std::int32_t* __restrict dvz = kick.dvz;
   const auto body = [&](std::size_t i, double& moved2, double& sum) {
-    double vxi = (vx[i] + step.hp * fx[i]) * step.scale;
-    double vyi = (vy[i] + step.hp * fy[i]) * step.scale;
-    double vzi = (vz[i] + step.hp * fz[i]) * step.scale;
-    if constexpr (Kicked) {
+    double vxi = vx[i] + step.hp * fx[i];
+    double vyi = vy[i] + step.hp * fy[i];
+    double vzi = vz[i] + step.hp * fz[i];
+    if constexpr (!Kicked) {  // a driver gives kicks or a factor, never both: kicked, s = 1
+      vxi *= step.scale;
+      vyi *= step.scale;
+      vzi *= step.scale;
+    } else {
       const double kx = kick.scale * dvx[i] - kick.mean_x;
       const double ky = kick.scale * dvy[i] - kick.mean_y;
       const double kz = kick.scale * dvz[i] - kick.mean_z;
