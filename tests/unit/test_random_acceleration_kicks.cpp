@@ -7,11 +7,13 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <string>
 #include <vector>
 
 #include "../test_support.hpp"
 #include "enskog/app/run_simulation.hpp"
 #include "enskog/core/quarter_sincos.hpp"
+#include "enskog/core/vector_kernels.hpp"
 #include "enskog/core/xoshiro_lanes.hpp"
 #include "enskog/drive/random_acceleration_driver.hpp"
 #include "enskog/init/initial_state.hpp"
@@ -60,36 +62,70 @@ TEST(RandomAccelerationKicks, RandomBitsAreSixteenXoshiroLanes) {
   EXPECT_NE(rng_lane_stream_id(RngStream::driver, 0), static_cast<std::uint64_t>(RngStream::positions));
 }
 
-// Particle 16 b + k's kick takes lane k's words 3b (R) and 3b + 1 (u_z) and 3b + 2 (the
-// azimuth): its z component is u_z R on R's grid and its length is |R|, to a float's
-// roundings; the particles that fill the last row are not kicked, and the next step
-// takes the next words.
+// Particle 16 b + k's kick takes lane k's words 3b (R), 3b + 1 (u_z) and 3b + 2 (the
+// azimuth: its top two bits a quarter turn, the next 24 an angle in [-pi/4, pi/4)): its
+// z component is u_z R on R's grid, its x and y those of |R| sqrt(1 - u_z^2) in the
+// azimuth's direction, signed as R, to a few roundings of a float; the particles that
+// fill the last row get no kick, the next step takes the next words, and every build
+// of the kernels (core/vector_kernels.hpp) does the same, also past 128 rows, where each
+// lane's sums start afresh.
 TEST(RandomAccelerationKicks, EachParticleTakesItsLanesWords) {
-  const std::size_t n = 37;  // two whole rows and five
-  System s = make_positions("random", n, 0.1, 2.0, 5);
-  RandomAccelerationSettings settings;
-  settings.amplitude = 1.0;
-  settings.seed = 23;
-  RandomAccelerationDriver driver(settings);
-  XoshiroLanes lanes = make_xoshiro_lanes(settings.seed, RngStream::driver);
-  for (int step = 0; step < 2; ++step) {
-    const VelocityKicks* kicks = driver.velocity_kicks(s, 1.0, 1.0);
-    ASSERT_NE(kicks, nullptr);
-    ASSERT_GE(kicks->dvz.size(), 48U);
-    for (std::size_t b = 0; b < 3; ++b) {
-      const std::vector<std::uint32_t> r_words = next_row(lanes);
-      const std::vector<std::uint32_t> z_words = next_row(lanes);
-      next_row(lanes);
-      for (std::size_t k = 0; k < xoshiro_lane_count; ++k) {
-        const std::size_t i = b * xoshiro_lane_count + k;
-        const std::int32_t r = i < n ? static_cast<std::int32_t>(r_words[k]) >> 8 : 0;
-        const float uz = static_cast<float>(static_cast<std::int32_t>(z_words[k]) >> 8) * 0x1.0p-23F;
-        EXPECT_EQ(kicks->dvz[i], std::lrint(uz * static_cast<float>(r))) << step << " " << i;
-        const double x = kicks->dvx[i], y = kicks->dvy[i], z = kicks->dvz[i];
-        EXPECT_NEAR(std::sqrt(x * x + y * y + z * z), std::abs(static_cast<double>(r)), 2.0) << step << " " << i;
+  const VectorKernels before = vector_kernels();
+  std::vector<VectorKernels> builds = {VectorKernels::baseline};
+  if (avx512_kernels_available()) builds.insert(builds.end(), {VectorKernels::avx512_256, VectorKernels::avx512});
+  for (const std::size_t n : {std::size_t{37}, std::size_t{2100}}) {  // rows: two and five; 131 and four
+    System s = make_positions("random", n, 0.1, 2.0, 5);
+    std::vector<std::int32_t> first_build_dvx;
+    double first_build_mean = 0.0;
+    for (const VectorKernels build : builds) {
+      set_vector_kernels(build);
+      RandomAccelerationSettings settings;
+      settings.amplitude = 1.0;
+      settings.seed = 23;
+      RandomAccelerationDriver driver(settings);
+      XoshiroLanes lanes = make_xoshiro_lanes(settings.seed, RngStream::driver);
+      const std::size_t rows = (n + xoshiro_lane_count - 1) / xoshiro_lane_count;
+      for (int step = 0; step < 2; ++step) {
+        const VelocityKicks* kicks = driver.velocity_kicks(s, 1.0, 1.0);
+        ASSERT_NE(kicks, nullptr);
+        ASSERT_GE(kicks->dvz.size(), rows * xoshiro_lane_count);
+        for (std::size_t b = 0; b < rows; ++b) {
+          const std::vector<std::uint32_t> r_words = next_row(lanes);
+          const std::vector<std::uint32_t> z_words = next_row(lanes);
+          const std::vector<std::uint32_t> azimuth_words = next_row(lanes);
+          for (std::size_t k = 0; k < xoshiro_lane_count; ++k) {
+            const std::size_t i = b * xoshiro_lane_count + k;
+            const std::string where = std::string(name(build)) + " n " + std::to_string(n) + " step " +
+                                      std::to_string(step) + " particle " + std::to_string(i);
+            if (i >= n) {
+              EXPECT_EQ(kicks->dvx[i], 0) << where;
+              EXPECT_EQ(kicks->dvy[i], 0) << where;
+              EXPECT_EQ(kicks->dvz[i], 0) << where;
+              continue;
+            }
+            const std::int32_t r = static_cast<std::int32_t>(r_words[k]) >> 8;
+            const float uz = static_cast<float>(static_cast<std::int32_t>(z_words[k]) >> 8) * 0x1.0p-23F;
+            EXPECT_EQ(kicks->dvz[i], std::lrint(uz * static_cast<float>(r))) << where;
+            const std::uint32_t w = azimuth_words[k];
+            const double angle =
+                static_cast<double>(static_cast<std::int32_t>(w << 2U) >> 8) * 0x1.0p-23 * std::numbers::pi / 4.0 +
+                static_cast<double>(w >> 30) * std::numbers::pi / 2.0;
+            const double rho = static_cast<double>(r) * std::sqrt(1.0 - static_cast<double>(uz) * uz);
+            EXPECT_NEAR(kicks->dvx[i], rho * std::cos(angle), 4.0) << where;
+            EXPECT_NEAR(kicks->dvy[i], rho * std::sin(angle), 4.0) << where;
+          }
+        }
+        if (step == 0 && build == builds.front()) {
+          first_build_dvx = kicks->dvx;
+          first_build_mean = kicks->mean_x;
+        } else if (step == 0) {
+          EXPECT_EQ(kicks->dvx, first_build_dvx) << name(build) << " n " << n;
+          EXPECT_EQ(kicks->mean_x, first_build_mean) << name(build) << " n " << n;
+        }
       }
     }
   }
+  set_vector_kernels(before);
 }
 
 // The azimuth's sine and cosine, from a single-precision polynomial, against libm's in

@@ -1,7 +1,8 @@
 // Random bits in bulk from sixteen xoshiro128++ generators (Blackman & Vigna, ACM Trans.
 // Math. Softw. 47, 36 (2021)) stepped side by side. A step of xoshiro128++ is adds,
-// shifts, rotations and xors of 32-bit words, so the compiler keeps the sixteen states
-// in vector registers and draws sixteen words at once, inside the loop that uses them;
+// shifts, rotations and xors of 32-bit words, so the compiler keeps the states in vector
+// registers and draws eight or sixteen words at once (256- or 512-bit vectors), inside
+// the loop that uses them;
 // pcg32, the project's generator elsewhere, needs 64-bit multiplies that AVX2 has no
 // vector form of. Each lane has a period of 2^128 - 1 and passes BigCrush (the authors'
 // tests).
@@ -33,7 +34,7 @@ inline std::uint64_t rng_lane_stream_id(RngStream stream, std::size_t lane) {
 }
 
 // One step of one lane: its next word, from its four state words (a loop over the lanes
-// that calls this vectorises, sixteen lanes in one register per state word).
+// that calls this vectorises, eight or sixteen lanes in one register per state word).
 [[gnu::always_inline]] inline std::uint32_t xoshiro_next(std::uint32_t& s0, std::uint32_t& s1, std::uint32_t& s2,
                                                          std::uint32_t& s3) {
   const auto rotl = [](std::uint32_t x, int k) { return (x << k) | (x >> (32 - k)); };
