@@ -13,7 +13,8 @@
 # A target holds where both the best ratio and the median of the paired ratios hold it
 # (the reproduction: its one wall time), compared with the three decimals the scripts
 # print: 0.799 does not hold 0.8. compare_lammps.sh also prints enskog / LAMMPS on one
-# core, shown without a target. A benchmark whose other code is missing (LAMMPS from
+# core, shown without a target, and beside it the round trip of a cache line between
+# the two CPUs (BM_CoreRoundTrip), which two threads' speed-up follows. A benchmark whose other code is missing (LAMMPS from
 # `scripts/setup --bench`; a clone of github.com/FSmallenburg/EDMD in SMALLENBURG_EDMD)
 # is skipped, and said so. The benchmarks' own output is kept in OUT. About 15 minutes
 # on an AMD EPYC, 2 vCPUs, plus the reproduction with QUICK=1 (2.5 minutes there).
@@ -23,6 +24,8 @@ set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 root=$(cd "$here/.." && pwd)
 enskog=${ENSKOG:-$root/build/release/enskog}
+# shellcheck source=median.sh
+source "$here/median.sh"
 [[ -x $enskog ]] || { echo "build enskog first: cmake --preset release && cmake --build --preset release" >&2; exit 1; }
 export REPEATS=${REPEATS:-3}
 out=${OUT:-$(mktemp -d)}
@@ -70,6 +73,16 @@ if command -v lmp >/dev/null; then
 else
   skipped+=("two threads / one and enskog / LAMMPS: LAMMPS (lmp) not found; scripts/setup --bench installs it")
 fi
+
+# What two threads' speed-up follows on a VM: the cores' round trip (bench_machine.cpp).
+round_trips=()
+for ((k = 0; k < REPEATS; k++)); do
+  round_trips+=("$("$root/build/release/bench/enskog_bench" --benchmark_filter=BM_CoreRoundTrip 2>/dev/null |
+    awk '/^BM_CoreRoundTrip/ { print $2 }')")
+done
+echo "== core round trip (ns): ${round_trips[*]}"
+best_trip=$(printf "%s\n" "${round_trips[@]}" | sort -g | head -n 1)
+rows+=("CPU 0 - CPU 1 round trip (ns)|one cache line|$best_trip|$(median "${round_trips[@]}")|-|none")
 
 if [[ ${QUICK:-0} == 1 ]]; then
   echo "== the quick reproduction: $enskog reproduce ye2005 --quick"
