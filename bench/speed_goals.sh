@@ -14,9 +14,9 @@
 # (the reproduction: its one wall time), compared with the three decimals the scripts
 # print: 0.799 does not hold 0.8. compare_lammps.sh also prints enskog / LAMMPS on one
 # core, shown without a target, and beside it the round trip of a cache line between
-# the two CPUs (BM_CoreRoundTrip), which two threads' speed-up follows. A benchmark whose other code is missing (LAMMPS from
-# `scripts/setup --bench`; a clone of github.com/FSmallenburg/EDMD in SMALLENBURG_EDMD)
-# is skipped, and said so. The benchmarks' own output is kept in OUT. About 15 minutes
+# the two CPUs (BM_CoreRoundTrip), which two threads' speed-up follows. A benchmark
+# whose other code is missing (LAMMPS from `scripts/setup --bench`; a clone of
+# github.com/FSmallenburg/EDMD in SMALLENBURG_EDMD) is skipped, and said so. The benchmarks' own output is kept in OUT. About 15 minutes
 # on an AMD EPYC, 2 vCPUs, plus the reproduction with QUICK=1 (2.5 minutes there).
 #
 # usage: [REPEATS=3] [SMALLENBURG_EDMD=clone] [QUICK=1] [OUT=dir] bench/speed_goals.sh

@@ -4,8 +4,8 @@
 // kind (ENSKOG_AVX512_256_KERNEL and ENSKOG_AVX512_KERNEL mark the AVX-512 ones), and a
 // dispatcher that switches on vector_kernels(). The builds give the same bits where the
 // baseline has FMA and 256-bit vectors (x86-64-v3), their sums exact or taken over the
-// same lanes in the same order, so the choice changes speed only; a baseline without them
-// (x86-64-v2) has no AVX-512 builds, since its roundings differ.
+// same lanes in the same order, so the choice changes speed only; a baseline without
+// them (x86-64-v2) has no AVX-512 builds, since its roundings differ.
 #pragma once
 
 #include <string>

@@ -2,10 +2,9 @@
 // Math. Softw. 47, 36 (2021)) stepped side by side. A step of xoshiro128++ is adds,
 // shifts, rotations and xors of 32-bit words, so the compiler keeps the states in vector
 // registers and draws eight or sixteen words at once (256- or 512-bit vectors), inside
-// the loop that uses them;
-// pcg32, the project's generator elsewhere, needs 64-bit multiplies that AVX2 has no
-// vector form of. Each lane has a period of 2^128 - 1 and passes BigCrush (the authors'
-// tests).
+// the loop that uses them; pcg32, the project's generator elsewhere, needs 64-bit
+// multiplies that AVX2 has no vector form of. Each lane has a period of 2^128 - 1 and
+// passes BigCrush (the authors' tests).
 #pragma once
 
 #include <array>
