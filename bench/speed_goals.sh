@@ -13,11 +13,14 @@
 # A target holds where both the best ratio and the median of the paired ratios hold it
 # (the reproduction: its one wall time), compared with the three decimals the scripts
 # print: 0.799 does not hold 0.8. compare_lammps.sh also prints enskog / LAMMPS on one
-# core, shown without a target, and beside it the round trip of a cache line between
-# the two CPUs (BM_CoreRoundTrip), which two threads' speed-up follows. A benchmark
-# whose other code is missing (LAMMPS from `scripts/setup --bench`; a clone of
-# github.com/FSmallenburg/EDMD in SMALLENBURG_EDMD) is skipped, and said so. The benchmarks' own output is kept in OUT. About 15 minutes
-# on an AMD EPYC, 2 vCPUs, plus the reproduction with QUICK=1 (2.5 minutes there).
+# core, shown without a target. Beside two threads / one come two rows about the two
+# CPUs, which that speed-up follows: a cache line's round trip between them
+# (BM_CoreRoundTrip) and the slower one's one-thread rate over the faster one's
+# (BM_Step/32000/1 pinned to each in turn). A benchmark whose other code is missing
+# (LAMMPS from `scripts/setup --bench`; a clone of github.com/FSmallenburg/EDMD in
+# SMALLENBURG_EDMD) is skipped, and said so. The benchmarks' own output is kept in OUT.
+# About 10 minutes on an AMD EPYC, 2 vCPUs, with the reproduction (QUICK=1, 2.5 minutes
+# there).
 #
 # usage: [REPEATS=3] [SMALLENBURG_EDMD=clone] [QUICK=1] [OUT=dir] bench/speed_goals.sh
 set -euo pipefail
@@ -83,6 +86,26 @@ done
 echo "== core round trip (ns): ${round_trips[*]}"
 best_trip=$(printf "%s\n" "${round_trips[@]}" | sort -g | head -n 1)
 rows+=("CPU 0 - CPU 1 round trip (ns)|one cache line|$best_trip|$(median "${round_trips[@]}")|-|none")
+
+# And whether the two CPUs are equally fast: one thread's step pinned to each in turn.
+# Two threads split the work statically (the bits must not depend on timing), so a team
+# moves at its slower CPU's pace.
+if command -v taskset >/dev/null; then
+  one_cpu_rate() {
+    taskset -c "$1" "$root/build/release/bench/enskog_bench" --benchmark_filter='BM_Step/32000/1$' 2>/dev/null |
+      awk '/^BM_Step/ { for (i = 1; i <= NF; i++) if ($i ~ /^items_per_second=/) { sub(/.*=/, "", $i); print $i } }' |
+      sed -e 's/M\/s$/e6/' -e 's/G\/s$/e9/'
+  }
+  cpu_ratios=() fast=0 slow=0
+  for ((k = 0; k < REPEATS; k++)); do
+    a=$(one_cpu_rate 0) b=$(one_cpu_rate 1)
+    cpu_ratios+=("$(awk -v a="$a" -v b="$b" 'BEGIN { printf "%.3f", (a < b ? a / b : b / a) }')")
+    read -r slow fast < <(awk -v a="$a" -v b="$b" -v s="$slow" -v f="$fast" 'BEGIN {
+      lo = a < b ? a : b; hi = a < b ? b : a; print (lo > s ? lo : s), (hi > f ? hi : f) }')
+  done
+  echo "== one thread on CPU 0 / CPU 1, slower / faster: ${cpu_ratios[*]}"
+  rows+=("slower CPU / faster, one thread|N = 32000|$(awk -v s="$slow" -v f="$fast" 'BEGIN { printf "%.3f", s / f }')|$(median "${cpu_ratios[@]}")|-|none")
+fi
 
 if [[ ${QUICK:-0} == 1 ]]; then
   echo "== the quick reproduction: $enskog reproduce ye2005 --quick"
