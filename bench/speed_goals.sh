@@ -35,8 +35,11 @@ out=${OUT:-$(mktemp -d)}
 mkdir -p "$out"
 
 cpu=$(lscpu | sed -n 's/^Model name: *//p' | head -n 1)
+# Two vCPUs that are one core's two hardware threads share its execution units, which
+# bounds what a second thread can add.
+threads_per_core=$(lscpu | sed -n 's/^Thread(s) per core: *//p' | head -n 1)
 commit=$(git -C "$root" rev-parse --short HEAD 2>/dev/null || echo unknown)
-echo "CPU: $cpu ($(nproc) cores); $(date -u '+%Y-%m-%d %H:%M UTC'); commit $commit; REPEATS=$REPEATS; output in $out"
+echo "CPU: $cpu ($(nproc) cores, ${threads_per_core:-?} threads per core); $(date -u '+%Y-%m-%d %H:%M UTC'); commit $commit; REPEATS=$REPEATS; output in $out"
 
 rows=()  # target|case|best|median|limit|direction (min: at least, max: at most, none)
 skipped=()
@@ -119,7 +122,7 @@ else
 fi
 
 echo
-echo "CPU: $cpu; commit $commit"
+echo "CPU: $cpu, ${threads_per_core:-?} threads per core; commit $commit"
 printf "%-33s %-22s %6s %7s %6s  %s\n" target case best median limit holds
 failed=0
 for row in "${rows[@]}"; do
