@@ -73,7 +73,7 @@ TEST(RandomAccelerationKicks, EachParticleTakesItsLanesWords) {
   const VectorKernels before = vector_kernels();
   std::vector<VectorKernels> builds = {VectorKernels::baseline};
   if (avx512_kernels_available()) builds.insert(builds.end(), {VectorKernels::avx512_256, VectorKernels::avx512});
-  for (const std::size_t n : {std::size_t{37}, std::size_t{2100}}) {  // rows: two and five; 131 and four
+  for (const std::size_t n : {std::size_t{37}, std::size_t{2100}}) {  // whole rows, then particles: 2, 5; 131, 4
     System s = make_positions("random", n, 0.1, 2.0, 5);
     std::vector<std::int32_t> first_build_dvx;
     double first_build_mean = 0.0;
