@@ -5,8 +5,9 @@
 # side on one core, alternating. Prints the best particle-steps/s of each driver over
 # REPEATS runs (default 3), their ratio, and the median of the paired ratios; the
 # measured mean T of the random-acceleration runs is printed beside, since a cheaper
-# driver must still hold the target.
-# usage: [REPEATS=3] [PIN_CPU=k] bench/drive_speed.sh [N ...]   (default: 500 32000)
+# driver must still hold the target. THREADS=2 runs both on two threads, unpinned (the
+# engine's team needs a core per thread).
+# usage: [REPEATS=3] [PIN_CPU=k] [THREADS=1] bench/drive_speed.sh [N ...]   (default: 500 32000)
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 root=$(cd "$here/.." && pwd)
@@ -14,6 +15,8 @@ enskog=${ENSKOG:-$root/build/release/enskog}
 [[ -x $enskog ]] || { echo "build enskog first: cmake --preset release && cmake --build --preset release" >&2; exit 1; }
 # shellcheck source=pin_cpu.sh
 source "$here/pin_cpu.sh"
+threads=${THREADS:-1}
+((threads == 1)) || pin=()
 # shellcheck source=median.sh
 source "$here/median.sh"
 sizes=("$@")
@@ -28,7 +31,8 @@ for n in "${sizes[@]}"; do
   rate() {
     "${pin[@]}" "$enskog" run "$root/examples/paper_dense_inelastic.toml" --out "$work/$1_$n" --force --quiet \
       --set system.n_particles="$n" --set drive.kind="\"$1\"" --set run.equilibration_steps="$neq" \
-      --set run.steps="$nprod" --set measure.histogram_times=[] --set measure.rdf_every=0 >/dev/null
+      --set run.steps="$nprod" --set run.threads="$threads" --set measure.histogram_times=[] --set measure.rdf_every=0 \
+      >/dev/null
     field "$work/$1_$n/summary.json" 'd["performance"]["particle_steps_per_second"]'
   }
   best_r=0 best_a=0 ratios=()

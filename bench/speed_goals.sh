@@ -12,11 +12,12 @@
 #
 # A target holds where both the best ratio and the median of the paired ratios hold it
 # (the reproduction: its one wall time), compared with the three decimals the scripts
-# print: 0.799 does not hold 0.8. compare_lammps.sh also prints enskog / LAMMPS on one
-# core, shown without a target. Beside two threads / one come two rows about the two
-# CPUs, which that speed-up follows: a cache line's round trip between them
-# (BM_CoreRoundTrip) and the slower one's one-thread rate over the faster one's
-# (BM_Step/32000/1 pinned to each in turn). A benchmark whose other code is missing
+# print: 0.799 does not hold 0.8. Random acceleration / rescaling on two threads at
+# N = 32 000 and compare_lammps.sh's enskog / LAMMPS on one core are shown without a
+# target. Beside two threads / one come two rows about the two CPUs, which that
+# speed-up follows: a cache line's round trip between them (BM_CoreRoundTrip) and the
+# slower one's one-thread rate over the faster one's (BM_Step/32000/1 pinned to each in
+# turn). A benchmark whose other code is missing
 # (LAMMPS from `scripts/setup --bench`; a clone of github.com/FSmallenburg/EDMD in
 # SMALLENBURG_EDMD) is skipped, and said so. The benchmarks' own output is kept in OUT.
 # About 10 minutes on an AMD EPYC, 2 vCPUs, with the reproduction (QUICK=1, 2.5 minutes
@@ -55,6 +56,10 @@ run_bench drive_speed "$here/drive_speed.sh" 500 32000
 while read -r n _ _ ratio median _; do
   rows+=("random acceleration / rescaling|N = $n|$ratio|$median|0.8|min")
 done < <(awk '$1 ~ /^[0-9]+$/' "$out/drive_speed.txt")
+run_bench drive_speed_two_threads env THREADS=2 "$here/drive_speed.sh" 32000
+while read -r n _ _ ratio median _; do
+  rows+=("random acceleration / rescaling|N = $n, two threads|$ratio|$median|-|none")
+done < <(awk '$1 ~ /^[0-9]+$/' "$out/drive_speed_two_threads.txt")
 
 run_bench run_overhead "$here/run_overhead.sh"
 while read -r model _ _ ratio median; do

@@ -62,6 +62,68 @@ TEST(RandomAccelerationKicks, RandomBitsAreSixteenXoshiroLanes) {
   EXPECT_NE(rng_lane_stream_id(RngStream::driver, 0), static_cast<std::uint64_t>(RngStream::positions));
 }
 
+// A jump of d steps (XoshiroJump) leaves every lane where d steps of its own leave it,
+// and jumps compose: a draw in parts starts each part where the rows before it end.
+TEST(RandomAccelerationKicks, AJumpOfDStepsIsDStepsOfEveryLane) {
+  for (const std::uint64_t d : {0ULL, 1ULL, 2ULL, 31ULL, 32ULL, 127ULL, 128ULL, 3ULL * 1024 + 5}) {
+    XoshiroLanes stepped = make_xoshiro_lanes(3, RngStream::driver);
+    XoshiroLanes jumped = stepped;
+    for (std::uint64_t k = 0; k < d; ++k) next_row(stepped);
+    jump_lanes(xoshiro_jump(d), jumped);
+    EXPECT_EQ(jumped.s, stepped.s) << d << " steps";
+    EXPECT_EQ(next_row(jumped), next_row(stepped)) << d << " steps";
+  }
+  XoshiroLanes twice = make_xoshiro_lanes(4, RngStream::driver);
+  XoshiroLanes once = twice;
+  jump_lanes(xoshiro_jump(1000), twice);
+  jump_lanes(xoshiro_jump(2345), twice);
+  jump_lanes(xoshiro_jump(3345), once);
+  EXPECT_EQ(twice.s, once.s);
+}
+
+// The engine's threads may draw a tuned driver's next kicks in parts (plan_kick_parts,
+// draw_kick_part), in any order, some or all of them: the kicks, their mean and scale,
+// the lanes after them and the tuning they feed are those of a draw at once, at any
+// size (rows of sixteen, groups of 128 rows, a part's rows beginning on a group) and any
+// number of parts.
+TEST(RandomAccelerationKicks, KicksDrawnInPartsAreTheKicksDrawnAtOnce) {
+  for (const std::size_t n : {std::size_t{5324}, std::size_t{10976}}) {  // 3 and 6 groups
+    System s = make_positions("fcc", n, 0.1, 2.0, 5);
+    for (const int chunks : {2, 3, 4}) {
+      RandomAccelerationSettings settings;
+      settings.seed = 29;
+      settings.tune_window = 2;
+      RandomAccelerationDriver at_once(settings), in_parts(settings);
+      const std::size_t parts = in_parts.plan_kick_parts(n, chunks);
+      ASSERT_GE(parts, 2U) << n << " particles, " << chunks << " chunks";
+      ASSERT_LE(parts, static_cast<std::size_t>(chunks));
+      const std::string where = std::to_string(n) + " particles, " + std::to_string(chunks) + " chunks";
+      for (int step = 0; step < 12; ++step) {
+        // Every part ahead, last first; then only the first; then none.
+        if (step % 3 == 0) {
+          for (std::size_t k = parts; k-- > 0;) in_parts.draw_kick_part(k);
+        } else if (step % 3 == 1) {
+          in_parts.draw_kick_part(0);
+        }
+        const double energy = 1.5 * static_cast<double>(n) * (1.0 - 0.01 * step);
+        const VelocityKicks a = *at_once.velocity_kicks(s, 1e-3, energy);
+        const VelocityKicks b = *in_parts.velocity_kicks(s, 1e-3, energy);
+        ASSERT_EQ(a.dvx, b.dvx) << where << ", step " << step;
+        ASSERT_EQ(a.dvy, b.dvy) << where << ", step " << step;
+        ASSERT_EQ(a.dvz, b.dvz) << where << ", step " << step;
+        EXPECT_EQ(a.scale, b.scale) << where << ", step " << step;
+        EXPECT_EQ(a.mean_x, b.mean_x) << where << ", step " << step;
+        EXPECT_EQ(a.mean_y, b.mean_y) << where << ", step " << step;
+        EXPECT_EQ(a.mean_z, b.mean_z) << where << ", step " << step;
+        at_once.kicks_applied(s, 0.25 * step);
+        in_parts.kicks_applied(s, 0.25 * step);
+      }
+      EXPECT_NE(at_once.amplitude(), settings.initial_amplitude) << where << ": the tuning moved";
+      EXPECT_EQ(at_once.amplitude(), in_parts.amplitude()) << where;
+    }
+  }
+}
+
 // Particle 16 b + k's kick takes lane k's words 3b (R), 3b + 1 (u_z) and 3b + 2 (the
 // azimuth: its top two bits a quarter turn, the next 24 an angle in [-pi/4, pi/4)): its
 // z component is u_z R on R's grid, its x and y those of |R| sqrt(1 - u_z^2) in the

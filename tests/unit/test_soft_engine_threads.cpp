@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <map>
 #include <thread>
 #include <utility>
 #include <vector>
@@ -22,10 +23,16 @@
 namespace enskog {
 namespace {
 
-System dense_gas() {
-  System s = make_positions("random", 1200, 0.5, 2.0, 5);
-  assign_maxwell_velocities(s, 1.0, 5);
-  return s;
+// Placed once per size (random placement at phi = 0.5 takes a second at 5000).
+System dense_gas(std::size_t n = 1200) {
+  static std::map<std::size_t, System> made;
+  auto it = made.find(n);
+  if (it == made.end()) {
+    System s = make_positions("random", n, 0.5, 2.0, 5);
+    assign_maxwell_velocities(s, 1.0, 5);
+    it = made.emplace(n, std::move(s)).first;
+  }
+  return it->second;
 }
 
 NormalContactLaw law_of(const System& s) {
@@ -49,11 +56,12 @@ struct Options {
   double max_overlap = 1.0;
   bool team = true;
   bool kicks = false;  // a tuned random acceleration in place of rescaling
+  std::size_t particles = 1200;
   std::size_t drift_zeroes_forces_up_to = SoftEngineSettings{}.drift_zeroes_forces_up_to;
 };
 
 RunEnd run(const Options& o) {
-  RunEnd r{dense_gas()};
+  RunEnd r{dense_gas(o.particles)};
   RescaleDriver rescale(1.0);
   RandomAccelerationSettings kick_settings;
   kick_settings.seed = 11;
@@ -146,6 +154,25 @@ TEST(SoftEngineThreads, TheTeamGivesTheBitsOfTheOrdinaryPath) {
       EXPECT_GT(team.sums.dissipation, 0.0) << "the last step's stress sums were made";
     }
   }
+}
+
+// With more than two groups of 128 rows of sixteen particles, the team's threads draw
+// the kicks in parts (each its drift's): the bits of the ordinary path, which draws them
+// on one thread.
+TEST(SoftEngineThreads, KicksDrawnInPartsByTheTeamGiveTheBitsOfTheOrdinaryPath) {
+  if (!team_can_run()) GTEST_SKIP() << "one core: no team to compare";
+  RandomAccelerationDriver probe(RandomAccelerationSettings{});
+  Options o{2, 3, 150};
+  o.kicks = true;
+  o.particles = 5000;
+  ASSERT_EQ(probe.plan_kick_parts(o.particles, 2), 2U);
+  const RunEnd team = run(o);
+  o.team = false;
+  const RunEnd ordinary = run(o);
+  ASSERT_GE(team.builds, 2U);
+  EXPECT_EQ(team.system.particles.x, ordinary.system.particles.x);
+  EXPECT_EQ(team.system.particles.vy, ordinary.system.particles.vy);
+  EXPECT_EQ(team.sums.dissipation, ordinary.sums.dissipation);
 }
 
 // An unstable step after the team has left and re-entered for list builds: the bound on

@@ -48,6 +48,17 @@ inline std::uint64_t rng_lane_stream_id(RngStream stream, std::size_t lane) {
   return out;
 }
 
+// Steps of xoshiro128++ move its 128-bit state by a map that is linear over GF(2) (xors,
+// shifts and rotations of the state words): `steps` steps are one 128 x 128 bit matrix,
+// kept by columns (column b is the image of state bit b, word b / 32's bit b % 32).
+// Applied to every lane, it moves each `steps` words on without drawing them: a thread
+// drawing the later rows of a pass starts where the rows before leave the lanes.
+struct XoshiroJump {
+  std::array<std::array<std::uint32_t, 4>, 128> column{};
+};
+XoshiroJump xoshiro_jump(std::uint64_t steps);  // by squaring: about 2 log2(steps) products
+void jump_lanes(const XoshiroJump& jump, XoshiroLanes& lanes);
+
 // Every lane's state as text (one lane per line, its four words in decimal), for
 // checkpoints; false if text is not sixteen such lines, none all zeros.
 std::string xoshiro_lanes_state(const XoshiroLanes& lanes);

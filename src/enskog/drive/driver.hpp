@@ -3,6 +3,7 @@
 // registry (drive/registry.hpp); a new driver is a new file plus one registration line.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -46,6 +47,13 @@ class Driver {
                                                             double /*kinetic_energy*/) {
     return nullptr;
   }
+  // Such a driver may let the engine draw its next kicks ahead, in parts, on the engine's
+  // threads: plan_kick_parts says how many parts (0: none), each near one of `chunks`
+  // equal chunks of the n particles, and the engine then calls draw_kick_part for each,
+  // all before the next velocity_kicks, which adds up what they drew: the bits of a draw
+  // there. Parts are independent and may run at once, on any threads.
+  [[nodiscard]] virtual std::size_t plan_kick_parts(std::size_t /*n*/, int /*chunks*/) { return 0; }
+  virtual void draw_kick_part(std::size_t /*part*/) {}
   // Called by the engine once it has added the kicks of velocity_kicks to velocities v,
   // with the sum over particles of v . (dv - mean) (v before the kicks): with
   // m/2 sum |dv - mean|^2 it is the energy the kicks put in.

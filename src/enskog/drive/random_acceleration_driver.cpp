@@ -1,6 +1,7 @@
 #include "enskog/drive/random_acceleration_driver.hpp"
 
 #include <algorithm>
+#include <array>
 #include <bit>
 #include <cmath>
 #include <cstdint>
@@ -25,10 +26,7 @@ inline std::int32_t top24(std::uint32_t bits) { return static_cast<std::int32_t>
 inline float on_grid24(std::int32_t k) { return static_cast<float>(k) * 0x1.0p-23F; }
 inline float symmetric24(std::uint32_t bits) { return on_grid24(top24(bits)); }
 
-struct KickSums {
-  Vec3 sum;       // of the kicks
-  double square;  // of their squared lengths, as R^2 (units of 2^-46)
-};
+using KickTotals = std::array<std::int64_t, 3>;  // the kicks' components summed
 
 // A kick's component in [-1, 1] as a fixed-point integer, in units of 2^-23, the grid R
 // is drawn on (symmetric24): rounded to the nearest, it moves by at most 2^-24.
@@ -76,22 +74,24 @@ struct Kick {
   return {round_to_int(rho * ux), round_to_int(rho * uy), round_to_int(uz * r), r};
 }
 
-// The kicks of particles [0, n) (kick_from_words) and their sums. Particle 16 b + k
-// takes the words 3b, 3b + 1 and 3b + 2 of lane k. The lanes step inside the loop, so
-// their words never pass through memory; Width lanes at a time go through all the rows
-// (sixteen fill a 512-bit register per state word, eight a 256-bit one, and more would
-// spill). |dv|^2 is summed as R^2 (|u| = 1 to a float's rounding), in single precision
-// by each lane and then in double in the lanes' order, so every Width gives the same
-// bits. The particles of the last row past n are not kicked.
+// The kicks of rows [first_row, end_row) of particles [0, n) (kick_from_words), from the
+// lanes' state at first_row, which they leave at end_row; returns the sums of the kicks'
+// components. Particle 16 b + k takes the words 3b, 3b + 1 and 3b + 2 of lane k. The
+// lanes step inside the loop, so their words never pass through memory; Width lanes at a
+// time go through all the rows (sixteen fill a 512-bit register per state word, eight a
+// 256-bit one, and more would spill). |dv|^2 is summed as R^2 (|u| = 1 to a float's
+// rounding), in single precision by each lane over each rows_per_sum rows: lane k's sum
+// over the g-th of them goes to group_square[16 g + k] (first_row is a multiple of
+// rows_per_sum, so the groups are those of a pass at once, whatever its parts). The
+// particles of the last row past n are not kicked.
 template <std::size_t Width>
-[[gnu::always_inline]] inline KickSums kicks_from_lanes(std::size_t n, XoshiroLanes& lanes,
-                                                        std::int32_t* __restrict dvx, std::int32_t* __restrict dvy,
-                                                        std::int32_t* __restrict dvz) {
+[[gnu::always_inline]] inline KickTotals kicks_from_lanes(std::size_t first_row, std::size_t end_row, std::size_t n,
+                                                          XoshiroLanes& lanes, std::int32_t* __restrict dvx,
+                                                          std::int32_t* __restrict dvy, std::int32_t* __restrict dvz,
+                                                          float* __restrict group_square) {
   constexpr std::size_t lane_count = xoshiro_lane_count;
   static_assert(lane_count % Width == 0);
   std::int64_t tx = 0, ty = 0, tz = 0;
-  double lane_square[lane_count] = {};
-  const std::size_t rows = (n + lane_count - 1) / lane_count;
   for (std::size_t lane0 = 0; lane0 < lane_count; lane0 += Width) {
     std::uint32_t s0[Width], s1[Width], s2[Width], s3[Width];  // in registers for all the rows
     for (std::size_t j = 0; j < Width; ++j) {
@@ -100,10 +100,10 @@ template <std::size_t Width>
       s2[j] = lanes.s[2][lane0 + j];
       s3[j] = lanes.s[3][lane0 + j];
     }
-    for (std::size_t first = 0; first < rows; first += rows_per_sum) {
+    for (std::size_t first = first_row; first < end_row; first += rows_per_sum) {
       std::int32_t sx[Width] = {}, sy[Width] = {}, sz[Width] = {};
       float sq[Width] = {};
-      for (std::size_t b = first; b < std::min(rows, first + rows_per_sum); ++b) {
+      for (std::size_t b = first; b < std::min(end_row, first + rows_per_sum); ++b) {
         // Lanes j < filled hold particles.
         const auto filled =
             static_cast<std::int32_t>(std::min(lane_count, n - b * lane_count)) - static_cast<std::int32_t>(lane0);
@@ -123,11 +123,12 @@ template <std::size_t Width>
           sq[j] += kick.r * kick.r;
         }
       }
+      float* group = group_square + (first - first_row) / rows_per_sum * lane_count + lane0;
       for (std::size_t j = 0; j < Width; ++j) {
         tx += sx[j];
         ty += sy[j];
         tz += sz[j];
-        lane_square[lane0 + j] += static_cast<double>(sq[j]);
+        group[j] = sq[j];
       }
     }
     for (std::size_t j = 0; j < Width; ++j) {
@@ -137,68 +138,133 @@ template <std::size_t Width>
       lanes.s[3][lane0 + j] = s3[j];
     }
   }
-  double tq = 0.0;
-  for (const double q : lane_square) tq += q;
-  return {{static_cast<double>(tx), static_cast<double>(ty), static_cast<double>(tz)}, tq};
+  return {tx, ty, tz};
 }
 
-[[gnu::noinline]] KickSums kicks_baseline(std::size_t n, XoshiroLanes& lanes, std::int32_t* dvx, std::int32_t* dvy,
-                                          std::int32_t* dvz) {
-  return kicks_from_lanes<8>(n, lanes, dvx, dvy, dvz);
+[[gnu::noinline]] KickTotals kicks_baseline(std::size_t first_row, std::size_t end_row, std::size_t n,
+                                            XoshiroLanes& lanes, std::int32_t* dvx, std::int32_t* dvy,
+                                            std::int32_t* dvz, float* group_square) {
+  return kicks_from_lanes<8>(first_row, end_row, n, lanes, dvx, dvy, dvz, group_square);
 }
 
 #if ENSKOG_AVX512_KERNELS
-[[gnu::noinline]] ENSKOG_AVX512_256_KERNEL KickSums kicks_avx512_256(std::size_t n, XoshiroLanes& lanes,
-                                                                     std::int32_t* dvx, std::int32_t* dvy,
-                                                                     std::int32_t* dvz) {
-  return kicks_from_lanes<8>(n, lanes, dvx, dvy, dvz);
+[[gnu::noinline]] ENSKOG_AVX512_256_KERNEL KickTotals kicks_avx512_256(std::size_t first_row, std::size_t end_row,
+                                                                       std::size_t n, XoshiroLanes& lanes,
+                                                                       std::int32_t* dvx, std::int32_t* dvy,
+                                                                       std::int32_t* dvz, float* group_square) {
+  return kicks_from_lanes<8>(first_row, end_row, n, lanes, dvx, dvy, dvz, group_square);
 }
 // Sixteen particles per instruction (vector_kernels.hpp).
-[[gnu::noinline]] ENSKOG_AVX512_KERNEL KickSums kicks_avx512(std::size_t n, XoshiroLanes& lanes, std::int32_t* dvx,
-                                                             std::int32_t* dvy, std::int32_t* dvz) {
-  return kicks_from_lanes<16>(n, lanes, dvx, dvy, dvz);
+[[gnu::noinline]] ENSKOG_AVX512_KERNEL KickTotals kicks_avx512(std::size_t first_row, std::size_t end_row,
+                                                               std::size_t n, XoshiroLanes& lanes, std::int32_t* dvx,
+                                                               std::int32_t* dvy, std::int32_t* dvz,
+                                                               float* group_square) {
+  return kicks_from_lanes<16>(first_row, end_row, n, lanes, dvx, dvy, dvz, group_square);
 }
 #endif
 
-KickSums draw_kicks_from_lanes(std::size_t n, XoshiroLanes& lanes, std::int32_t* dvx, std::int32_t* dvy,
-                               std::int32_t* dvz) {
+KickTotals draw_kick_rows(std::size_t first_row, std::size_t end_row, std::size_t n, XoshiroLanes& lanes,
+                          std::int32_t* dvx, std::int32_t* dvy, std::int32_t* dvz, float* group_square) {
 #if ENSKOG_AVX512_KERNELS
   switch (vector_kernels()) {
     case VectorKernels::avx512:
-      return kicks_avx512(n, lanes, dvx, dvy, dvz);
+      return kicks_avx512(first_row, end_row, n, lanes, dvx, dvy, dvz, group_square);
     case VectorKernels::avx512_256:
-      return kicks_avx512_256(n, lanes, dvx, dvy, dvz);
+      return kicks_avx512_256(first_row, end_row, n, lanes, dvx, dvy, dvz, group_square);
     case VectorKernels::baseline:
       break;
   }
 #endif
-  return kicks_baseline(n, lanes, dvx, dvy, dvz);
+  return kicks_baseline(first_row, end_row, n, lanes, dvx, dvy, dvz, group_square);
 }
 
 }  // namespace
 
+void RandomAccelerationDriver::plan(std::size_t n, int chunks) {
+  planned_n_ = n;
+  planned_chunks_ = chunks;
+  // Whole rows of sixteen: the last row's particles past n get no kick.
+  const std::size_t rows = (n + xoshiro_lane_count - 1) / xoshiro_lane_count;
+  // Resized, not cleared: kicks drawn for a step and not yet added stay (the engine plans
+  // when its team starts, with the last step's kicks pending).
+  kicks_.dvx.resize(rows * xoshiro_lane_count);
+  kicks_.dvy.resize(rows * xoshiro_lane_count);
+  kicks_.dvz.resize(rows * xoshiro_lane_count);
+  group_square_.assign((rows + rows_per_sum - 1) / rows_per_sum * xoshiro_lane_count, 0.0F);
+  // Each part from the whole group of rows nearest to chunk k's first particle.
+  std::vector<std::size_t> edges{0};
+  const std::size_t group_particles = rows_per_sum * xoshiro_lane_count;
+  for (int k = 1; k < chunks; ++k) {
+    const std::size_t first = n * static_cast<std::size_t>(k) / static_cast<std::size_t>(chunks);
+    const std::size_t row = (first + group_particles / 2) / group_particles * rows_per_sum;
+    if (row > edges.back() && row < rows) edges.push_back(row);
+  }
+  edges.push_back(rows);
+  parts_.assign(edges.size() - 1, KickPart{});
+  for (std::size_t k = 0; k < parts_.size(); ++k) {
+    parts_[k].first_row = edges[k];
+    parts_[k].end_row = edges[k + 1];
+    if (k > 0) parts_[k].to_first = xoshiro_jump(3 * edges[k]);  // three words a row
+  }
+}
+
+std::size_t RandomAccelerationDriver::plan_kick_parts(std::size_t n, int chunks) {
+  if (n != planned_n_ || chunks != planned_chunks_) plan(n, std::max(chunks, 1));
+  return parts_.size();
+}
+
+void RandomAccelerationDriver::draw_kick_part(std::size_t k) {
+  KickPart& part = parts_[k];
+  XoshiroLanes lanes = rng_;  // read by every part: the lanes move on in draw_kicks
+  if (part.first_row > 0) jump_lanes(part.to_first, lanes);
+  part.sum =
+      draw_kick_rows(part.first_row, part.end_row, planned_n_, lanes, kicks_.dvx.data(), kicks_.dvy.data(),
+                     kicks_.dvz.data(), group_square_.data() + part.first_row / rows_per_sum * xoshiro_lane_count);
+  if (k + 1 == parts_.size()) after_parts_ = lanes;
+  part.drawn = true;
+}
+
 void RandomAccelerationDriver::draw_kicks(const System& system, double dt, double kinetic_energy) {
   const std::size_t n = system.size();
   if (tuning_) tune(n, dt, system.mass, kinetic_energy, system.box.sheared());
-  // Whole rows of sixteen: the last row's particles past n get no kick.
-  const std::size_t padded = (n + xoshiro_lane_count - 1) / xoshiro_lane_count * xoshiro_lane_count;
-  if (kicks_.dvx.size() != padded) {
-    kicks_.dvx.resize(padded);
-    kicks_.dvy.resize(padded);
-    kicks_.dvz.resize(padded);
+  if (n != planned_n_) plan(n, 1);
+  if (parts_.size() == 1 && !parts_[0].drawn) {
+    // One part, here: the lanes move on in place (two copies of them made the kicks at
+    // N = 500 7 % slower).
+    parts_[0].sum = draw_kick_rows(0, parts_[0].end_row, n, rng_, kicks_.dvx.data(), kicks_.dvy.data(),
+                                   kicks_.dvz.data(), group_square_.data());
+  } else {
+    for (std::size_t k = 0; k < parts_.size(); ++k) {  // the parts not drawn ahead
+      if (!parts_[k].drawn) draw_kick_part(k);
+    }
+    rng_ = after_parts_;
   }
-  const KickSums sums = draw_kicks_from_lanes(n, rng_, kicks_.dvx.data(), kicks_.dvy.data(), kicks_.dvz.data());
+  // Summed as a pass at once would: the integers exactly, R^2 by each lane over its
+  // groups in order, then over the lanes in order.
+  std::array<std::int64_t, 3> total{};
+  for (KickPart& part : parts_) {
+    for (std::size_t c = 0; c < 3; ++c) total[c] += part.sum[c];
+    part.drawn = false;
+  }
+  double square = 0.0;  // of the kicks' lengths, as R^2 (units of 2^-46)
+  for (std::size_t k = 0; k < xoshiro_lane_count; ++k) {
+    double lane = 0.0;
+    for (std::size_t g = k; g < group_square_.size(); g += xoshiro_lane_count)
+      lane += static_cast<double>(group_square_[g]);
+    square += lane;
+  }
   const double kick = amplitude_ * dt;
   kicks_.scale = kick / static_cast<double>(fixed_unit);
   // The kicks add no momentum: whoever adds them subtracts their mean.
-  const Vec3 mean = sums.sum * (kicks_.scale / static_cast<double>(n));
+  const Vec3 mean = Vec3{static_cast<double>(total[0]), static_cast<double>(total[1]), static_cast<double>(total[2])} *
+                    (kicks_.scale / static_cast<double>(n));
   kicks_.mean_x = mean.x;
   kicks_.mean_y = mean.y;
   kicks_.mean_z = mean.z;
   // sum |dv - mean|^2 = sum |dv|^2 - n |mean|^2
   if (tuning_)
     window_input_ +=
-        0.5 * system.mass * (kicks_.scale * kicks_.scale * sums.square - static_cast<double>(n) * dot(mean, mean));
+        0.5 * system.mass * (kicks_.scale * kicks_.scale * square - static_cast<double>(n) * dot(mean, mean));
 }
 
 const VelocityKicks* RandomAccelerationDriver::velocity_kicks(const System& system, double dt, double kinetic_energy) {
@@ -334,6 +400,7 @@ void RandomAccelerationDriver::restore_state(CheckpointReader& in) {
   in.get(span_loss_);  // the running sums themselves: summed afresh they could differ in the last bits
   in.get(span_t15_);
   in.get(amplitude_at_measurement_);
+  for (KickPart& part : parts_) part.drawn = false;  // drawn from the lanes before the restore
 }
 
 nlohmann::json RandomAccelerationDriver::describe() const {

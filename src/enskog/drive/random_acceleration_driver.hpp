@@ -10,6 +10,8 @@
 // estimate. summary.json reports how far it moved while measuring.
 #pragma once
 
+#include <array>
+#include <cstddef>
 #include <cstdint>
 #include <optional>
 #include <vector>
@@ -33,6 +35,8 @@ class RandomAccelerationDriver final : public Driver {
 
   void apply(System& system, double dt, double kinetic_energy) override;
   const VelocityKicks* velocity_kicks(const System& system, double dt, double kinetic_energy) override;
+  std::size_t plan_kick_parts(std::size_t n, int chunks) override;
+  void draw_kick_part(std::size_t part) override;
   void kicks_applied(const System& system, double velocity_dot_kick) override;
   void end_equilibration() override;
   [[nodiscard]] nlohmann::json describe() const override;
@@ -47,6 +51,9 @@ class RandomAccelerationDriver final : public Driver {
   // m sum v . dv once the kicks are added (its mean is zero, but not its noise, which
   // would blur the energy balance the tuning reads).
   void draw_kicks(const System& system, double dt, double kinetic_energy);
+  // Splits the rows of n particles' kicks into parts of whole groups of rows_per_sum
+  // rows, each beginning near one of `chunks` equal chunks.
+  void plan(std::size_t n, int chunks);
 
  private:
   RandomAccelerationSettings settings_;
@@ -70,6 +77,20 @@ class RandomAccelerationDriver final : public Driver {
   double span_t15_ = 0.0;
   double amplitude_at_measurement_ = 0.0;
   VelocityKicks kicks_;
+  // The next kicks' rows in parts, each drawn from the lanes jumped to its first row, and
+  // its kicks' sums; lane k's R^2 summed over the g-th group of rows is group_square_[16 g
+  // + k]; the lanes after the last row.
+  struct KickPart {
+    std::size_t first_row = 0, end_row = 0;
+    XoshiroJump to_first;
+    std::array<std::int64_t, 3> sum{};
+    bool drawn = false;
+  };
+  std::size_t planned_n_ = 0;
+  int planned_chunks_ = 0;
+  std::vector<KickPart> parts_;
+  std::vector<float> group_square_;
+  XoshiroLanes after_parts_;
 };
 
 }  // namespace enskog

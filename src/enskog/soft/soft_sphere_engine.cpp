@@ -292,6 +292,10 @@ std::uint64_t SoftSphereEngine::team_steps(std::uint64_t k, TeamStop& stop) {
   std::optional<SpinBarrier> barrier;
   prepare_drift();
   forces_.prepare(system_, neighbors_, law_, kick, k == 1, drift_zeroes_forces_);
+  // A driver's next kicks drawn by the threads whose drift adds them, beside the deferred
+  // forces: drawn by thread 0 alone at the end of the step, they were written into lines
+  // the other core's drift had read (at N = 32 000, a serial 15 us became 37 us).
+  const std::size_t kick_parts = driver_.plan_kick_parts(system_.size(), chunks_);
 #pragma omp parallel num_threads(chunks_)
   {
 #ifdef _OPENMP
@@ -311,6 +315,9 @@ std::uint64_t SoftSphereEngine::team_steps(std::uint64_t k, TeamStop& stop) {
       for (int c = me; c < chunks_; c += team) forces_.pairs(c, bands);
       barrier->wait();
       for (int c = me; c < chunks_; c += team) forces_.deferred(c);
+      for (auto part = static_cast<std::size_t>(me); part < kick_parts; part += static_cast<std::size_t>(team)) {
+        driver_.draw_kick_part(part);  // the last drift has added the kicks before
+      }
       barrier->wait();
       if (me == 0) {
         try {
