@@ -209,7 +209,7 @@ void RandomAccelerationDriver::plan(std::size_t n, int chunks) {
 }
 
 std::size_t RandomAccelerationDriver::plan_kick_parts(std::size_t n, int chunks) {
-  if (n != planned_n_ || chunks != planned_chunks_) plan(n, std::max(chunks, 1));
+  if (parts_.empty() || n != planned_n_ || chunks != planned_chunks_) plan(n, std::max(chunks, 1));
   return parts_.size();
 }
 
@@ -227,7 +227,7 @@ void RandomAccelerationDriver::draw_kick_part(std::size_t k) {
 void RandomAccelerationDriver::draw_kicks(const System& system, double dt, double kinetic_energy) {
   const std::size_t n = system.size();
   if (tuning_) tune(n, dt, system.mass, kinetic_energy, system.box.sheared());
-  if (n != planned_n_) plan(n, 1);
+  if (parts_.empty() || n != planned_n_) plan(n, 1);
   if (parts_.size() == 1 && !parts_[0].drawn) {
     // One part, here: the lanes move on in place (two copies of them made the kicks at
     // N = 500 7 % slower).
@@ -241,7 +241,7 @@ void RandomAccelerationDriver::draw_kicks(const System& system, double dt, doubl
   }
   // Summed as a pass at once would: the integers exactly, R^2 by each lane over its
   // groups in order, then over the lanes in order.
-  std::array<std::int64_t, 3> total{};
+  KickTotals total{};
   for (KickPart& part : parts_) {
     for (std::size_t c = 0; c < 3; ++c) total[c] += part.sum[c];
     part.drawn = false;
