@@ -5,12 +5,13 @@
 // the list builds (the forces differ only in the order of the additions across the
 // chunks' edges) and stop where one thread stops.
 #include <gtest/gtest.h>
+#include <omp.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <limits>
 #include <map>
-#include <thread>
 #include <utility>
 #include <vector>
 
@@ -41,12 +42,37 @@ NormalContactLaw law_of(const System& s) {
   return make_contact_law(contact, s.mass, s.diameter);
 }
 
+// A random acceleration that counts the parts of its kicks the engine draws ahead.
+class CountedKicks final : public Driver {
+ public:
+  explicit CountedKicks(const RandomAccelerationSettings& settings) : inner_(settings) {}
+  void apply(System& system, double dt, double kinetic_energy) override { inner_.apply(system, dt, kinetic_energy); }
+  const VelocityKicks* velocity_kicks(const System& system, double dt, double kinetic_energy) override {
+    return inner_.velocity_kicks(system, dt, kinetic_energy);
+  }
+  std::size_t plan_kick_parts(std::size_t n, int chunks) override { return inner_.plan_kick_parts(n, chunks); }
+  void draw_kick_part(std::size_t part) override {
+    ++drawn_ahead_;
+    inner_.draw_kick_part(part);
+  }
+  void kicks_applied(const System& system, double velocity_dot_kick) override {
+    inner_.kicks_applied(system, velocity_dot_kick);
+  }
+  [[nodiscard]] nlohmann::json describe() const override { return inner_.describe(); }
+  [[nodiscard]] std::size_t drawn_ahead() const { return drawn_ahead_; }
+
+ private:
+  RandomAccelerationDriver inner_;
+  std::atomic<std::size_t> drawn_ahead_{0};  // the team's threads draw at once
+};
+
 struct RunEnd {
   System system;
   std::size_t builds = 0;
   std::uint64_t steps = 0;
   SoftInstability instability;
   PairSums sums;  // of the last step
+  std::size_t kick_parts_drawn_ahead = 0;
 };
 
 struct Options {
@@ -67,7 +93,7 @@ RunEnd run(const Options& o) {
   kick_settings.seed = 11;
   kick_settings.tune_window = 50;
   kick_settings.initial_amplitude = 5.0;
-  RandomAccelerationDriver kicks(kick_settings);
+  CountedKicks kicks(kick_settings);
   SoftEngineSettings settings;
   settings.threads = o.threads;
   settings.max_overlap = o.max_overlap;
@@ -79,6 +105,7 @@ RunEnd run(const Options& o) {
   r.steps = engine.steps();
   r.instability = engine.instability();
   r.sums = engine.pair_sums();
+  r.kick_parts_drawn_ahead = kicks.drawn_ahead();
   return r;
 }
 
@@ -86,9 +113,9 @@ RunEnd run(int threads, int calls, std::uint64_t steps, double max_overlap = 1.0
   return run(Options{threads, calls, steps, max_overlap});
 }
 
-// The team runs only with a core for each thread: on one core both runs of a comparison
-// would take the ordinary path.
-bool team_can_run() { return std::thread::hardware_concurrency() >= 2; }
+// The team runs only with a core for each thread, as OpenMP counts them (the CPUs this
+// process may use): on one core both runs of a comparison would take the ordinary path.
+bool team_can_run() { return omp_get_num_procs() >= 2; }
 
 double largest_difference(const ParticleArray& a, const ParticleArray& b) {
   double worst = 0.0;
@@ -156,9 +183,9 @@ TEST(SoftEngineThreads, TheTeamGivesTheBitsOfTheOrdinaryPath) {
   }
 }
 
-// With more than two groups of 128 rows of sixteen particles, the team's threads draw
-// the kicks in parts (each its drift's): the bits of the ordinary path, which draws them
-// on one thread.
+// With two groups of 128 rows of sixteen particles or more, the team's threads draw the
+// kicks in parts (each the part nearest its drift's chunk): the bits of the ordinary
+// path, which draws them on one thread.
 TEST(SoftEngineThreads, KicksDrawnInPartsByTheTeamGiveTheBitsOfTheOrdinaryPath) {
   if (!team_can_run()) GTEST_SKIP() << "one core: no team to compare";
   RandomAccelerationDriver probe(RandomAccelerationSettings{});
@@ -170,6 +197,8 @@ TEST(SoftEngineThreads, KicksDrawnInPartsByTheTeamGiveTheBitsOfTheOrdinaryPath) 
   o.team = false;
   const RunEnd ordinary = run(o);
   ASSERT_GE(team.builds, 2U);
+  EXPECT_GE(team.kick_parts_drawn_ahead, 2U * 400) << "the team drew both parts of most steps";
+  EXPECT_EQ(ordinary.kick_parts_drawn_ahead, 0U);
   EXPECT_EQ(team.system.particles.x, ordinary.system.particles.x);
   EXPECT_EQ(team.system.particles.vy, ordinary.system.particles.vy);
   EXPECT_EQ(team.sums.dissipation, ordinary.sums.dissipation);

@@ -48,10 +48,13 @@ class Driver {
     return nullptr;
   }
   // Such a driver may let the engine draw its next kicks ahead, in parts, on the engine's
-  // threads: plan_kick_parts says how many parts (0: none), each near one of `chunks`
-  // equal chunks of the n particles, and the engine then calls draw_kick_part for each,
-  // all before the next velocity_kicks, which adds up what they drew: the bits of a draw
-  // there. Parts are independent and may run at once, on any threads.
+  // threads: plan_kick_parts says how many parts (0: none), each beginning near one of
+  // `chunks` equal chunks of the n particles, and forgets any part drawn before; the
+  // engine then calls draw_kick_part for some or all of them before the next
+  // velocity_kicks, which draws the others and adds up all: the bits of a draw there.
+  // Parts are independent and may run at once, on any threads, but each overwrites the
+  // arrays the last velocity_kicks returned: only once those kicks are added, and never
+  // beside velocity_kicks, apply or restore_state.
   [[nodiscard]] virtual std::size_t plan_kick_parts(std::size_t /*n*/, int /*chunks*/) { return 0; }
   virtual void draw_kick_part(std::size_t /*part*/) {}
   // Called by the engine once it has added the kicks of velocity_kicks to velocities v,

@@ -210,6 +210,7 @@ void RandomAccelerationDriver::plan(std::size_t n, int chunks) {
 
 std::size_t RandomAccelerationDriver::plan_kick_parts(std::size_t n, int chunks) {
   if (parts_.empty() || n != planned_n_ || chunks != planned_chunks_) plan(n, std::max(chunks, 1));
+  for (KickPart& part : parts_) part.drawn = false;  // a step left unfinished (an exception) drew them
   return parts_.size();
 }
 
