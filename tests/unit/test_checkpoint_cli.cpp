@@ -167,6 +167,32 @@ checkpoint_every = 5000
 )");
 }
 
+// On two threads with two groups of 2048 particles, each thread draws its part of the
+// kicks (from the lanes jumped to its first row): the resumed run draws the same.
+TEST(CheckpointCli, SoftRandomAccelerationInPartsOnTwoThreadsKilledAndResumedIsIdentical) {
+  expect_exact_resume("soft_random_acceleration_parts", R"(
+[system]
+n_particles = 4000
+phi = 0.4
+init = "fcc"
+[contact]
+stiffness = 7.0e4
+restitution = 0.9
+[drive]
+kind = "random_acceleration"
+temperature = 1.0
+tune_window = 300
+[run]
+dt = 1.0e-4
+equilibration_steps = 6000
+steps = 30000
+sample_every = 50
+seed = 3
+threads = 2
+checkpoint_every = 5000
+)");
+}
+
 TEST(CheckpointCli, SoftCohesiveKilledAndResumedIsIdentical) {
   expect_exact_resume("soft_cohesive", R"(
 [system]
