@@ -8,6 +8,7 @@
 #include <cmath>
 #include <numbers>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "../test_support.hpp"
@@ -84,12 +85,17 @@ TEST(RandomAccelerationKicks, AJumpOfDStepsIsDStepsOfEveryLane) {
 // The engine's threads may draw a tuned driver's next kicks in parts (plan_kick_parts,
 // draw_kick_part), in any order, some or all of them: the kicks, their mean and scale,
 // the lanes after them and the tuning they feed are those of a draw at once, at any
-// size (rows of sixteen, groups of 128 rows, a part's rows beginning on a group) and any
-// number of parts.
+// size (rows of sixteen, groups of 128 rows, a part's rows beginning on a group), any
+// number of parts and every build of the kernels.
 TEST(RandomAccelerationKicks, KicksDrawnInPartsAreTheKicksDrawnAtOnce) {
+  const VectorKernels before = vector_kernels();
+  std::vector<VectorKernels> builds = {VectorKernels::baseline};
+  if (avx512_kernels_available()) builds.insert(builds.end(), {VectorKernels::avx512_256, VectorKernels::avx512});
   for (const std::size_t n : {std::size_t{5324}, std::size_t{10976}}) {  // 3 and 6 groups
     System s = make_positions("fcc", n, 0.1, 2.0, 5);
-    for (const int chunks : {2, 3, 4}) {
+    for (const auto [chunks, build] :
+         {std::pair{2, builds.back()}, std::pair{3, builds.front()}, std::pair{4, builds[builds.size() / 2]}}) {
+      set_vector_kernels(build);
       RandomAccelerationSettings settings;
       settings.seed = 29;
       settings.tune_window = 2;
@@ -97,7 +103,8 @@ TEST(RandomAccelerationKicks, KicksDrawnInPartsAreTheKicksDrawnAtOnce) {
       const std::size_t parts = in_parts.plan_kick_parts(n, chunks);
       ASSERT_GE(parts, 2U) << n << " particles, " << chunks << " chunks";
       ASSERT_LE(parts, static_cast<std::size_t>(chunks));
-      const std::string where = std::to_string(n) + " particles, " + std::to_string(chunks) + " chunks";
+      const std::string where =
+          std::to_string(n) + " particles, " + std::to_string(chunks) + " chunks, " + std::string(name(build));
       for (int step = 0; step < 12; ++step) {
         // Every part ahead, last first; then only the first; then none.
         if (step % 3 == 0) {
@@ -122,6 +129,7 @@ TEST(RandomAccelerationKicks, KicksDrawnInPartsAreTheKicksDrawnAtOnce) {
       EXPECT_EQ(at_once.amplitude(), in_parts.amplitude()) << where;
     }
   }
+  set_vector_kernels(before);
 }
 
 // Particle 16 b + k's kick takes lane k's words 3b (R), 3b + 1 (u_z) and 3b + 2 (the
