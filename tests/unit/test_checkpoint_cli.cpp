@@ -144,8 +144,17 @@ rdf_every = 5
 )");
 }
 
-TEST(CheckpointCli, SoftTunedRandomAccelerationKilledAndResumedIsIdentical) {
-  expect_exact_resume("soft_random_acceleration", R"(
+// config with each line `from` replaced by `to` (every `from` must be there).
+std::string edited(std::string config, std::initializer_list<std::pair<std::string, std::string>> changes) {
+  for (const auto& [from, to] : changes) {
+    const std::size_t at = config.find(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    if (at != std::string::npos) config.replace(at, from.size(), to);
+  }
+  return config;
+}
+
+const std::string soft_random_acceleration_config = R"(
 [system]
 n_particles = 108
 phi = 0.4
@@ -164,33 +173,23 @@ steps = 24000
 sample_every = 50
 seed = 2
 checkpoint_every = 5000
-)");
+)";
+
+TEST(CheckpointCli, SoftTunedRandomAccelerationKilledAndResumedIsIdentical) {
+  expect_exact_resume("soft_random_acceleration", soft_random_acceleration_config);
 }
 
 // On two threads with two groups of 2048 particles, each thread draws its part of the
 // kicks (from the lanes jumped to its first row): the resumed run draws the same.
 TEST(CheckpointCli, SoftRandomAccelerationInPartsOnTwoThreadsKilledAndResumedIsIdentical) {
-  expect_exact_resume("soft_random_acceleration_parts", R"(
-[system]
-n_particles = 4000
-phi = 0.4
-init = "fcc"
-[contact]
-stiffness = 7.0e4
-restitution = 0.9
-[drive]
-kind = "random_acceleration"
-temperature = 1.0
-tune_window = 300
-[run]
-dt = 1.0e-4
-equilibration_steps = 6000
-steps = 30000
-sample_every = 50
-seed = 3
-threads = 2
-checkpoint_every = 5000
-)");
+  expect_exact_resume(
+      "soft_random_acceleration_parts",
+      edited(soft_random_acceleration_config, {{"n_particles = 108", "n_particles = 4000"},
+                                               {"init = \"random\"", "init = \"fcc\""},
+                                               {"equilibration_steps = 12000", "equilibration_steps = 6000"},
+                                               {"steps = 24000", "steps = 30000"},
+                                               {"seed = 2", "seed = 3"},
+                                               {"checkpoint_every", "threads = 2\ncheckpoint_every"}}));
 }
 
 TEST(CheckpointCli, SoftCohesiveKilledAndResumedIsIdentical) {
@@ -239,16 +238,6 @@ steps = 60000
 sample_every = 50
 checkpoint_every = 5000
 )";
-
-// config with each line `from` replaced by `to` (every `from` must be there).
-std::string edited(std::string config, std::initializer_list<std::pair<std::string, std::string>> changes) {
-  for (const auto& [from, to] : changes) {
-    const std::size_t at = config.find(from);
-    EXPECT_NE(at, std::string::npos) << from;
-    if (at != std::string::npos) config.replace(at, from.size(), to);
-  }
-  return config;
-}
 
 TEST(CheckpointCli, SoftShearedKilledAndResumedIsIdentical) {
   expect_exact_resume("soft_sheared", soft_sheared_config);

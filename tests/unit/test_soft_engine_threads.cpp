@@ -24,7 +24,7 @@
 namespace enskog {
 namespace {
 
-// Placed once per size (random placement at phi = 0.5 takes a second at 5000).
+// Placed once per size (random placement at phi = 0.5 takes 1.7 s at 5000, AMD EPYC).
 System dense_gas(std::size_t n = 1200) {
   static std::map<std::size_t, System> made;
   auto it = made.find(n);
