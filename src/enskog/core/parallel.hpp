@@ -8,6 +8,7 @@
 #include <atomic>
 #include <cstddef>
 #include <thread>
+#include <vector>
 
 namespace enskog {
 
@@ -48,36 +49,55 @@ void for_each_chunk_then(std::size_t n, int threads, First&& first, Second&& sec
 }
 
 // A barrier for a team that meets thousands of times a second (the soft engine's step):
-// the threads spin on a shared word instead of sleeping in the kernel. libgomp's
-// barrier ends in a futex wake, a system call (1 us on a VM with the Meltdown mitigation);
-// this one costs a cache line's trip between cores (0.4 us against libgomp's 1.3 us on
-// two vCPUs of an AMD EPYC). A thread that has spun for long yields its core, so a team
-// larger than the machine still moves on.
+// the threads spin instead of sleeping in the kernel (libgomp's barrier ends in a futex
+// wake, a system call: 1 us on a VM with the Meltdown mitigation). Each thread counts its
+// arrivals in a cache line of its own and waits for the others' counts: an arrival is a
+// plain store, which the core's store buffer takes without stopping, where an atomic add
+// to a shared counter must first fetch the line from the core that added last. A thread
+// may wait for some of the team only (arrive, then await). One that has spun for long
+// yields its core, so a team larger than the machine still moves on.
 class SpinBarrier {
  public:
-  explicit SpinBarrier(int count) : count_(count) {}
-  void wait() {
-    const unsigned generation = generation_.load(std::memory_order_acquire);
-    if (arrived_.fetch_add(1, std::memory_order_acq_rel) + 1 == count_) {
-      arrived_.store(0, std::memory_order_relaxed);
-      generation_.store(generation + 1, std::memory_order_release);
-      return;
-    }
-    for (int spins = 0; generation_.load(std::memory_order_acquire) == generation; ++spins) {
-      if (spins < 4096) {
+  explicit SpinBarrier(int count) : arrivals_(static_cast<std::size_t>(count)) {}
+  // Thread `me` (0 .. count - 1, each thread its own) arrives, and waits for all.
+  void wait(int me) {
+    arrive(me);
+    await(0, size(), me, arrivals(me));
+  }
+  // The pieces, for a team whose threads wait for fewer than all: each thread arrives
+  // once for each meeting, and may then await some of the others.
+  void arrive(int me) {
+    auto& mine = arrivals_[static_cast<std::size_t>(me)].count;
+    mine.store(mine.load(std::memory_order_relaxed) + 1, std::memory_order_release);
+  }
+  [[nodiscard]] unsigned arrivals(int me) const {
+    return arrivals_[static_cast<std::size_t>(me)].count.load(std::memory_order_relaxed);
+  }
+  // Waits until each thread of [first, last) but `me` has arrived `count` times.
+  void await(int first, int last, int me, unsigned count) const {
+    for (int other = first; other < last; ++other) {
+      if (other == me) continue;
+      const auto& theirs = arrivals_[static_cast<std::size_t>(other)].count;
+      // A thread may be arrivals ahead; the difference, not the order of the counts,
+      // survives their wrapping.
+      for (int spins = 0; static_cast<int>(theirs.load(std::memory_order_acquire) - count) < 0; ++spins) {
+        if (spins < 4096) {
 #if defined(__x86_64__) || defined(__i386__)
-        __builtin_ia32_pause();
+          __builtin_ia32_pause();
 #endif
-      } else {
-        std::this_thread::yield();
+        } else {
+          std::this_thread::yield();
+        }
       }
     }
   }
+  [[nodiscard]] int size() const { return static_cast<int>(arrivals_.size()); }
 
  private:
-  int count_;
-  alignas(64) std::atomic<int> arrived_{0};
-  alignas(64) std::atomic<unsigned> generation_{0};
+  struct alignas(64) Arrivals {
+    std::atomic<unsigned> count{0};
+  };
+  std::vector<Arrivals> arrivals_;
 };
 
 }  // namespace enskog

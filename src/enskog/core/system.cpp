@@ -5,21 +5,41 @@
 #include <cmath>
 #include <numbers>
 
+#include "enskog/core/parallel.hpp"
+
 namespace enskog {
 
-void reorder_particles(Particles& p, const std::vector<std::uint32_t>& order, int threads) {
-  std::array<ParticleArray*, 9> arrays{&p.x, &p.y, &p.z, &p.vx, &p.vy, &p.vz, &p.fx, &p.fy, &p.fz};
-#pragma omp parallel for schedule(static, 1) num_threads(threads) if (threads > 1)
-  for (std::size_t a = 0; a < arrays.size(); ++a) {
-    // Written back in place: the arrays keep the page offsets they were given.
-    std::vector<double> tmp(order.size());
-    auto& array = *arrays[a];
-    for (std::size_t k = 0; k < order.size(); ++k) tmp[k] = array[order[k]];
-    std::copy(tmp.begin(), tmp.end(), array.begin());
-  }
-  std::vector<std::uint32_t> ids(p.size());
-  for (std::size_t k = 0; k < order.size(); ++k) ids[k] = p.id[order[k]];
+void reorder_particles(Particles& p, const std::vector<std::uint32_t>& order, int threads,
+                       std::vector<double>& scratch) {
+  const std::size_t n = order.size();
+  const std::array<ParticleArray*, 9> arrays{&p.x, &p.y, &p.z, &p.vx, &p.vy, &p.vz, &p.fx, &p.fy, &p.fz};
+  scratch.resize(arrays.size() * n);
+  std::vector<std::uint32_t> ids(n);
+  // Each thread gathers, and then writes back in place (the arrays keep the page offsets
+  // they were given), one chunk of the new store: the chunk it will drift, whose lines
+  // then start in its own core's cache.
+  for_each_chunk_then(
+      n, threads,
+      [&](std::size_t begin, std::size_t end, int /*k*/) {
+        for (std::size_t a = 0; a < arrays.size(); ++a) {
+          double* __restrict to = scratch.data() + a * n;
+          const double* __restrict from = arrays[a]->data();
+          for (std::size_t k = begin; k < end; ++k) to[k] = from[order[k]];
+        }
+        for (std::size_t k = begin; k < end; ++k) ids[k] = p.id[order[k]];
+      },
+      [&](std::size_t begin, std::size_t end, int /*k*/) {
+        for (std::size_t a = 0; a < arrays.size(); ++a) {
+          const double* from = scratch.data() + a * n;
+          std::copy(from + begin, from + end, arrays[a]->begin() + static_cast<std::ptrdiff_t>(begin));
+        }
+      });
   p.id.swap(ids);
+}
+
+void reorder_particles(Particles& p, const std::vector<std::uint32_t>& order, int threads) {
+  std::vector<double> scratch;
+  reorder_particles(p, order, threads, scratch);
 }
 
 double kinetic_energy(const System& s) {

@@ -36,14 +36,21 @@ void VerletList::build(System& system) {
   }
   if (sort_by_cell_ && cells_usable) {
     const CellList cells(system, list_range);
-    reorder_particles(p, cells.order(), threads_);
+    reorder_particles(p, cells.order(), threads_, reorder_scratch_);
     build_rows_from_cells(system, cells, list_range);
   } else {
     build_rows_from_pairs(system, list_range);
   }
-  x0_ = p.x;
-  y0_ = p.y;
-  z0_ = p.z;
+  x0_.resize(n);
+  y0_.resize(n);
+  z0_.resize(n);
+  for_each_chunk(n, threads_, [&](std::size_t begin, std::size_t end, int /*k*/) {
+    const auto first = static_cast<std::ptrdiff_t>(begin);
+    const auto last = static_cast<std::ptrdiff_t>(end);
+    std::copy(p.x.begin() + first, p.x.begin() + last, x0_.begin() + first);
+    std::copy(p.y.begin() + first, p.y.begin() + last, y0_.begin() + first);
+    std::copy(p.z.begin() + first, p.z.begin() + last, z0_.begin() + first);
+  });
   fill_bands(system.box.length());
   ++builds_;
 }
@@ -185,12 +192,15 @@ void VerletList::fill_bands(double box_length) {
   std::array<double, bands> lower2{};
   for (std::size_t b = 0; b < bands; ++b) lower2[b] = std::pow(cutoff_ + static_cast<double>(b) * band_width(), 2);
   band_.resize(entries_.size());
-  band_offsets_.assign(bands * stride, 0);
+  band_offsets_.resize(bands * stride);  // each chunk clears its rows' counts below
   std::vector<std::array<std::uint32_t, bands>> chunk_totals(static_cast<std::size_t>(threads_));
   // Rows are independent: each thread places its rows' pairs in their bands and counts
   // them, ...
   for_each_chunk(n, threads_, [&](std::size_t begin, std::size_t end, int c) {
     std::array<std::uint32_t, bands> totals{};  // local: the chunks' totals share a cache line
+    for (std::size_t b = 0; b < bands; ++b) {
+      std::fill_n(band_offsets_.begin() + static_cast<std::ptrdiff_t>(b * stride + begin + 1), end - begin, 0U);
+    }
     for (std::size_t i = begin; i < end; ++i) {
       for (std::uint32_t k = offsets_[i]; k < offsets_[i + 1]; ++k) {
         const std::uint32_t j = entries_[k] >> shift_bits;

@@ -102,6 +102,7 @@ class VerletList {
   std::vector<std::uint32_t> band_offsets_;       // bands blocks of size() + 1
   std::vector<std::uint8_t> band_;                // scratch of fill_bands: each entry's band
   std::vector<std::vector<std::uint32_t>> rows_;  // scratch of build_rows_from_cells: each thread's rows
+  std::vector<double> reorder_scratch_;           // scratch of the store's reorder
   ParticleArray x0_, y0_, z0_;                    // positions at the last build
   double offset_at_build_ = 0.0;                  // the (folded) shear offset at the last build
 };

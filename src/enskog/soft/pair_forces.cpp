@@ -193,28 +193,44 @@ void PairForces::cut_blocks() {
     equal_cuts();
     return;
   }
-  // Each row's work, its pairs in later equal blocks weighted, and the cuts where the
-  // running sum passes each thread's share.
-  std::vector<double> work(n);
-  double total = 0.0;
-  for (int k = 0; k < threads_; ++k) {
-    const std::size_t end = chunk_edge(n, threads_, k + 1);
-    for (std::size_t i = chunk_edge(n, threads_, k); i < end; ++i) {
+  // Each row's work, its pairs in later equal blocks weighted, counted by the threads
+  // over their equal blocks (a serial count was 1.2 % of a two-thread run at N = 32 000),
+  // and the cuts where the running sum passes each thread's share. The works are whole
+  // numbers, so every sum is exact and the cuts do not depend on how they were added.
+  std::vector<double>& work = row_work_;
+  work.resize(n);
+  std::vector<double> block_work(static_cast<std::size_t>(threads_), 0.0);
+  for_each_chunk(n, threads_, [&](std::size_t begin, std::size_t end, int k) {
+    double block_total = 0.0;
+    for (std::size_t i = begin; i < end; ++i) {
       const auto row = list.neighbors_of(i);
       std::size_t later = 0;
       for (const std::uint32_t e : row) later += (e >> VerletList::shift_bits) >= end ? 1U : 0U;
       work[i] = static_cast<double>(row.size()) + (cross_pair_weight - 1.0) * static_cast<double>(later);
-      total += work[i];
+      block_total += work[i];
     }
-  }
+    block_work[static_cast<std::size_t>(k)] = block_total;
+  });
+  double total = 0.0;
+  for (const double w : block_work) total += w;
   if (!(total > 0.0)) {  // no pairs: the rows' own work is all there is
     equal_cuts();
     return;
   }
-  double sum = 0.0;
+  // Each cut's search starts at the equal block where the running sum reaches its share.
+  double sum = 0.0;  // of the rows before i
   std::size_t i = 0;
+  int block = 0;
+  double before_block = 0.0;  // the sum of the equal blocks before `block`
   for (int k = 1; k < threads_; ++k) {
     const double share = total * static_cast<double>(k) / static_cast<double>(threads_);
+    for (; block < threads_ && before_block + block_work[static_cast<std::size_t>(block)] <= share; ++block) {
+      before_block += block_work[static_cast<std::size_t>(block)];
+    }
+    if (const std::size_t first = chunk_edge(n, threads_, block); i < first) {
+      i = first;
+      sum = before_block;
+    }
     while (i < n && sum + work[i] <= share) sum += work[i++];
     edges_[static_cast<std::size_t>(k)] = i;
   }
@@ -243,8 +259,9 @@ void PairForces::deferred(int chunk) {
   const std::size_t begin = block_begin(chunk);
   const std::size_t end = block_begin(chunk + 1);
   double& speed2 = partial_[static_cast<std::size_t>(chunk)].kicked_speed2;
-  for (const auto& buffer : deferred_) {
-    for (const DeferredForce& d : buffer) {
+  // Only an earlier block defers (j > i): the later buffers may still be filling.
+  for (std::size_t k = 0; k < static_cast<std::size_t>(chunk); ++k) {
+    for (const DeferredForce& d : deferred_[k]) {
       if (d.j < begin || d.j >= end) continue;
       speed2 -= kicked_speed2_of(p, d.j, kick);
       p.fx[d.j] = add_product(p.fx[d.j], -d.scale, d.dx);

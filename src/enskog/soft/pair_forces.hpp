@@ -64,6 +64,11 @@ class PairForces {
   void deferred(int chunk);
   [[nodiscard]] PairSums sum() const;
 
+  // What a pair with j in a later block counts for: 4 puts the cut at 0.470 N for two
+  // threads at N = 32 000, phi = 0.54, the fastest of the cuts 0.45, 0.47 and 0.50 N
+  // tried there (AMD EPYC; 1 gives 0.481 N).
+  static constexpr double cross_pair_weight = 4.0;
+
  private:
   struct Job {
     System* system = nullptr;
@@ -76,10 +81,6 @@ class PairForces {
     std::array<double, 27> vx_shifts{};
     double range2 = 0.0;
   };
-  // What a pair with j in a later block counts for: 4 puts the cut at 0.470 N for two
-  // threads at N = 32 000, phi = 0.54, the fastest of the cuts 0.45, 0.47 and 0.50 N
-  // tried there (AMD EPYC; 1 gives 0.481 N).
-  static constexpr double cross_pair_weight = 4.0;
   // The blocks' edges for the job's list and system (equal work, see above).
   void cut_blocks();
 
@@ -89,6 +90,7 @@ class PairForces {
   Job job_;
   std::vector<std::vector<DeferredForce>> deferred_;  // one per thread
   std::vector<PairSums> partial_;                     // one per thread
+  std::vector<double> row_work_;                      // scratch of cut_blocks: each row's work
 };
 
 }  // namespace enskog

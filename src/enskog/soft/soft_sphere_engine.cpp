@@ -281,7 +281,7 @@ bool SoftSphereEngine::end_step() {
 
 std::uint64_t SoftSphereEngine::team_steps(std::uint64_t k, TeamStop& stop) {
   // The steps of one list's life in one parallel region: the threads meet at spin
-  // barriers, four a step, in place of starting two regions (a fork and a join each) and
+  // barriers, three a step, in place of starting two regions (a fork and a join each) and
   // one libgomp barrier. The chunks, and so every bit of the result, are those of the
   // ordinary path; thread 0 does what that path does between its regions.
   const double kick = 0.5 * settings_.dt / system_.mass;
@@ -308,18 +308,25 @@ std::uint64_t SoftSphereEngine::team_steps(std::uint64_t k, TeamStop& stop) {
     barrier.emplace(team);
     for (;;) {
       for (int c = me; c < chunks_; c += team) drift_chunk(c);
-      barrier->wait();
+      barrier->wait(me);
       double farthest2 = 0.0;
       if (rebuild_due(farthest2)) break;  // the same answer on every thread
       const std::size_t bands = neighbors_.bands_in_reach(std::sqrt(farthest2), system_.box);
       for (int c = me; c < chunks_; c += team) forces_.pairs(c, bands);
-      barrier->wait();
+      // A block's deferred forces come from the earlier blocks: with a thread a block,
+      // each waits for the threads before it only.
+      barrier->arrive(me);
+      barrier->await(0, team == chunks_ ? me : team, me, barrier->arrivals(me));
       for (int c = me; c < chunks_; c += team) forces_.deferred(c);
       for (auto part = static_cast<std::size_t>(me); part < kick_parts; part += static_cast<std::size_t>(team)) {
         driver_.draw_kick_part(part);  // the last drift has added the kicks before
       }
-      barrier->wait();
-      if (me == 0) {
+      // Thread 0 ends the step once all have arrived, and the others go on when it has.
+      if (me != 0) {
+        barrier->arrive(me);
+        barrier->await(0, 1, me, barrier->arrivals(me));
+      } else {
+        barrier->await(1, team, 0, barrier->arrivals(0) + 1);
         try {
           finish_drift();
           pair_sums_ = forces_.sum();
@@ -338,8 +345,8 @@ std::uint64_t SoftSphereEngine::team_steps(std::uint64_t k, TeamStop& stop) {
           failure = std::current_exception();
           go_on = false;
         }
+        barrier->arrive(0);
       }
-      barrier->wait();
       if (!go_on) break;
     }
   }
