@@ -17,6 +17,19 @@ inline std::size_t chunk_edge(std::size_t n, int chunks, int k) {
   return n * static_cast<std::size_t>(k) / static_cast<std::size_t>(chunks);
 }
 
+// The calling thread's place in its OpenMP team: a team of one outside any region.
+struct TeamPlace {
+  int size;
+  int me;
+};
+inline TeamPlace team_place() {
+#ifdef _OPENMP
+  return {omp_get_num_threads(), omp_get_thread_num()};
+#else
+  return {1, 0};
+#endif
+}
+
 template <class Body>
 void for_each_chunk(std::size_t n, int threads, Body&& body) {
   if (threads <= 1) {
@@ -40,8 +53,7 @@ void for_each_chunk_then(std::size_t n, int threads, First&& first, Second&& sec
   }
 #pragma omp parallel num_threads(threads)
   {
-    const int team = omp_get_num_threads();
-    const int me = omp_get_thread_num();
+    const auto [team, me] = team_place();
     for (int k = me; k < threads; k += team) first(chunk_edge(n, threads, k), chunk_edge(n, threads, k + 1), k);
 #pragma omp barrier
     for (int k = me; k < threads; k += team) second(chunk_edge(n, threads, k), chunk_edge(n, threads, k + 1), k);
@@ -73,7 +85,7 @@ class SpinBarrier {
   [[nodiscard]] unsigned arrivals(int me) const {
     return arrivals_[static_cast<std::size_t>(me)].count.load(std::memory_order_relaxed);
   }
-  // Waits until each thread of [first, last) but `me` has arrived `count` times.
+  // Waits until each thread of [first, last) but `me` has arrived at least `count` times.
   void await(int first, int last, int me, unsigned count) const {
     for (int other = first; other < last; ++other) {
       if (other == me) continue;

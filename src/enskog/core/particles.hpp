@@ -46,8 +46,8 @@ struct Particles {
 
 // Applies the permutation `order` (new index -> old index) to every array of the store.
 void reorder_particles(Particles& p, const std::vector<std::uint32_t>& order, int threads = 1);
-// The same with the caller's scratch (nine doubles a particle), kept between calls: a
-// fresh one costs its pages' first touch at every call.
+// The same with the caller's scratch (a double a particle), kept between calls: a fresh
+// one costs its pages' first touch at every call.
 void reorder_particles(Particles& p, const std::vector<std::uint32_t>& order, int threads,
                        std::vector<double>& scratch);
 

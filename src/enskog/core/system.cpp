@@ -13,27 +13,35 @@ void reorder_particles(Particles& p, const std::vector<std::uint32_t>& order, in
                        std::vector<double>& scratch) {
   const std::size_t n = order.size();
   const std::array<ParticleArray*, 9> arrays{&p.x, &p.y, &p.z, &p.vx, &p.vy, &p.vz, &p.fx, &p.fy, &p.fz};
-  scratch.resize(arrays.size() * n);
+  const int chunks = std::max(threads, 1);
+  scratch.resize(n);
   std::vector<std::uint32_t> ids(n);
-  // Each thread gathers, and then writes back in place (the arrays keep the page offsets
-  // they were given), one chunk of the new store: the chunk it will drift, whose lines
-  // then start in its own core's cache.
-  for_each_chunk_then(
-      n, threads,
-      [&](std::size_t begin, std::size_t end, int /*k*/) {
-        for (std::size_t a = 0; a < arrays.size(); ++a) {
-          double* __restrict to = scratch.data() + a * n;
-          const double* __restrict from = arrays[a]->data();
-          for (std::size_t k = begin; k < end; ++k) to[k] = from[order[k]];
-        }
-        for (std::size_t k = begin; k < end; ++k) ids[k] = p.id[order[k]];
-      },
-      [&](std::size_t begin, std::size_t end, int /*k*/) {
-        for (std::size_t a = 0; a < arrays.size(); ++a) {
-          const double* from = scratch.data() + a * n;
-          std::copy(from + begin, from + end, arrays[a]->begin() + static_cast<std::ptrdiff_t>(begin));
-        }
-      });
+  // One array at a time through one array's scratch, written back in place (the arrays
+  // keep the page offsets they were given); each thread gathers and writes back the chunk
+  // of the new store it drifts next, whose lines then start in its own core's cache.
+#pragma omp parallel num_threads(chunks) if (chunks > 1)
+  {
+    const auto [team, me] = team_place();
+    for (ParticleArray* array : arrays) {
+      for (int k = me; k < chunks; k += team) {
+        const double* __restrict from = array->data();
+        double* __restrict to = scratch.data();
+        const std::uint32_t* __restrict new_to_old = order.data();
+        const std::size_t end = chunk_edge(n, chunks, k + 1);
+        for (std::size_t i = chunk_edge(n, chunks, k); i < end; ++i) to[i] = from[new_to_old[i]];
+      }
+#pragma omp barrier
+      for (int k = me; k < chunks; k += team) {
+        const auto begin = static_cast<std::ptrdiff_t>(chunk_edge(n, chunks, k));
+        const auto end = static_cast<std::ptrdiff_t>(chunk_edge(n, chunks, k + 1));
+        std::copy(scratch.begin() + begin, scratch.begin() + end, array->begin() + begin);
+      }
+#pragma omp barrier
+    }
+    for (int k = me; k < chunks; k += team) {
+      for (std::size_t i = chunk_edge(n, chunks, k); i < chunk_edge(n, chunks, k + 1); ++i) ids[i] = p.id[order[i]];
+    }
+  }
   p.id.swap(ids);
 }
 

@@ -56,8 +56,10 @@ class PairForces {
 
   // compute() in pieces, for a caller that runs the threads itself (SoftSphereEngine's
   // team): prepare() once; pairs(k, bands) for each chunk k of threads() over the
-  // particles; once all are done, deferred(k) for each chunk; then sum(). The same bits as
-  // compute(). The system, list and law must outlive the pieces.
+  // particles; deferred(k) for each chunk once pairs(0 .. k - 1) are done (a block's
+  // deferred forces come from earlier blocks only, and pairs(m) writes the forces of
+  // block m alone, so deferred(k) may run beside pairs(m > k)); once all are done, sum().
+  // The same bits as compute(). The system, list and law must outlive the pieces.
   void prepare(System& system, const VerletList& list, const NormalContactLaw& law, double kick, bool with_stress,
                bool forces_zeroed = false);
   void pairs(int chunk, std::size_t bands);

@@ -286,7 +286,7 @@ std::uint64_t SoftSphereEngine::team_steps(std::uint64_t k, TeamStop& stop) {
   // ordinary path; thread 0 does what that path does between its regions.
   const double kick = 0.5 * settings_.dt / system_.mass;
   std::uint64_t done = 0;
-  bool go_on = true;  // thread 0's word, read by all after the barrier that follows it
+  bool go_on = true;  // thread 0's word, read by the others once they have awaited its arrival
   stop = TeamStop::list_build;
   std::exception_ptr failure;
   std::optional<SpinBarrier> barrier;
@@ -298,12 +298,7 @@ std::uint64_t SoftSphereEngine::team_steps(std::uint64_t k, TeamStop& stop) {
   const std::size_t kick_parts = driver_.plan_kick_parts(system_.size(), chunks_);
 #pragma omp parallel num_threads(chunks_)
   {
-#ifdef _OPENMP
-    const int team = omp_get_num_threads();
-    const int me = omp_get_thread_num();
-#else
-    const int team = 1, me = 0;
-#endif
+    const auto [team, me] = team_place();
 #pragma omp single
     barrier.emplace(team);
     for (;;) {
