@@ -15,9 +15,9 @@
 # print: 0.799 does not hold 0.8. Random acceleration / rescaling on two threads at
 # N = 32 000 and compare_lammps.sh's enskog / LAMMPS on one core are shown without a
 # target. Beside two threads / one come two rows about the two CPUs, which that
-# speed-up follows: a cache line's round trip between them (BM_CoreRoundTrip) and the
-# slower one's one-thread rate over the faster one's (BM_Step/32000/1 pinned to each in
-# turn). A benchmark whose other code is missing
+# speed-up follows: a cache line's round trip between them (BM_CoreRoundTrip, just before
+# and just after it: the VM may move the vCPUs in between) and the slower one's
+# one-thread rate over the faster one's (BM_Step/32000/1 pinned to each in turn). A benchmark whose other code is missing
 # (LAMMPS from `scripts/setup --bench`; a clone of github.com/FSmallenburg/EDMD in
 # SMALLENBURG_EDMD) is skipped, and said so. The benchmarks' own output is kept in OUT.
 # About 13 minutes on an AMD EPYC, 2 vCPUs, with the reproduction (QUICK=1, 2.5 minutes
@@ -75,6 +75,23 @@ else
   skipped+=("event engine / Smallenburg: set SMALLENBURG_EDMD to a clone of github.com/FSmallenburg/EDMD")
 fi
 
+# The row of the cores' round trips taken `when` (before or after two threads / one).
+add_round_trip_row() {
+  local when=$1
+  local round_trips=()
+  for ((k = 0; k < REPEATS; k++)); do
+    round_trips+=("$("$root/build/release/bench/enskog_bench" --benchmark_filter=BM_CoreRoundTrip 2>/dev/null |
+      awk '/^BM_CoreRoundTrip/ { print $2 }')")
+  done
+  echo "== core round trip (ns), $when two threads / one: ${round_trips[*]}"
+  local best_trip
+  best_trip=$(printf "%s\n" "${round_trips[@]}" | sort -g | head -n 1)
+  rows+=("CPU 0 - CPU 1 round trip (ns)|$when two threads / one|$best_trip|$(median "${round_trips[@]}")|-|none")
+}
+
+# What two threads' speed-up follows on a VM: the cores' round trip (bench_machine.cpp),
+# which can move between two placements within minutes, so taken on both sides of it.
+add_round_trip_row before
 if command -v lmp >/dev/null; then
   run_bench compare_lammps "$here/compare_lammps.sh" 32000 256000
   while read -r n _ _ ratio _ speedup median; do
@@ -84,16 +101,7 @@ if command -v lmp >/dev/null; then
 else
   skipped+=("two threads / one and enskog / LAMMPS: LAMMPS (lmp) not found; scripts/setup --bench installs it")
 fi
-
-# What two threads' speed-up follows on a VM: the cores' round trip (bench_machine.cpp).
-round_trips=()
-for ((k = 0; k < REPEATS; k++)); do
-  round_trips+=("$("$root/build/release/bench/enskog_bench" --benchmark_filter=BM_CoreRoundTrip 2>/dev/null |
-    awk '/^BM_CoreRoundTrip/ { print $2 }')")
-done
-echo "== core round trip (ns): ${round_trips[*]}"
-best_trip=$(printf "%s\n" "${round_trips[@]}" | sort -g | head -n 1)
-rows+=("CPU 0 - CPU 1 round trip (ns)|one cache line|$best_trip|$(median "${round_trips[@]}")|-|none")
+add_round_trip_row after
 
 # And whether the two CPUs are equally fast: one thread's step pinned to each in turn.
 # Two threads split the work statically (the bits must not depend on timing), so a team
@@ -128,7 +136,7 @@ fi
 
 echo
 echo "CPU: $cpu, ${threads_per_core:-?} threads per core; commit $commit"
-printf "%-33s %-22s %6s %7s %6s  %s\n" target case best median limit holds
+printf "%-33s %-24s %6s %7s %6s  %s\n" target case best median limit holds
 failed=0
 for row in "${rows[@]}"; do
   IFS='|' read -r target case best median limit direction <<<"$row"
@@ -138,7 +146,7 @@ for row in "${rows[@]}"; do
     if (m != "-") ok = ok && ((d == "min") ? (m >= l) : (m <= l))
     print ok ? "yes" : "NO" }')
   [[ $verdict == NO ]] && failed=$((failed + 1))
-  printf "%-33s %-22s %6s %7s %6s  %s\n" "$target" "$case" "$best" "$median" "$limit" "$verdict"
+  printf "%-33s %-24s %6s %7s %6s  %s\n" "$target" "$case" "$best" "$median" "$limit" "$verdict"
 done
 for s in "${skipped[@]}"; do echo "skipped: $s"; done
 echo "$failed of the measured targets not held"
