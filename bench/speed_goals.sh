@@ -14,12 +14,12 @@
 # (the reproduction: its one wall time), compared with the three decimals the scripts
 # print: 0.799 does not hold 0.8. Random acceleration / rescaling on two threads at
 # N = 32 000 and compare_lammps.sh's enskog / LAMMPS on one core are shown without a
-# target. Beside two threads / one come two rows about the two CPUs, which that
-# speed-up follows: a cache line's round trip between them (BM_CoreRoundTrip, just before
-# and just after it: the VM may move the vCPUs in between) and the slower one's
-# one-thread rate over the faster one's (BM_Step/32000/1 pinned to each in turn). A benchmark whose other code is missing
-# (LAMMPS from `scripts/setup --bench`; a clone of github.com/FSmallenburg/EDMD in
-# SMALLENBURG_EDMD) is skipped, and said so. The benchmarks' own output is kept in OUT.
+# target. Beside two threads / one come rows about the two CPUs, which that speed-up
+# follows: a cache line's round trip between them (BM_CoreRoundTrip, just before and just
+# after it: the VM may move the vCPUs in between) and the slower one's one-thread rate
+# over the faster one's (BM_Step/32000/1 pinned to each in turn). A benchmark whose other
+# code is missing (LAMMPS from `scripts/setup --bench`; a clone of
+# github.com/FSmallenburg/EDMD in SMALLENBURG_EDMD) is skipped, and said so. The benchmarks' own output is kept in OUT.
 # About 13 minutes on an AMD EPYC, 2 vCPUs, with the reproduction (QUICK=1, 2.5 minutes
 # there).
 #

@@ -39,7 +39,8 @@ void reorder_particles(Particles& p, const std::vector<std::uint32_t>& order, in
 #pragma omp barrier
     }
     for (int k = me; k < chunks; k += team) {
-      for (std::size_t i = chunk_edge(n, chunks, k); i < chunk_edge(n, chunks, k + 1); ++i) ids[i] = p.id[order[i]];
+      const std::size_t end = chunk_edge(n, chunks, k + 1);
+      for (std::size_t i = chunk_edge(n, chunks, k); i < end; ++i) ids[i] = p.id[order[i]];
     }
   }
   p.id.swap(ids);

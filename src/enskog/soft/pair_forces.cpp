@@ -194,9 +194,9 @@ void PairForces::cut_blocks() {
     return;
   }
   // Each row's work, its pairs in later equal blocks weighted, counted by the threads
-  // over their equal blocks (a serial count was 1.2 % of a two-thread run at N = 32 000),
-  // and the cuts where the running sum passes each thread's share. The works are whole
-  // numbers, so every sum is exact and the cuts do not depend on how they were added.
+  // over their equal blocks (at N = 32 000 on two threads 136-160 us a list, against 262
+  // counted serially), and the cuts where the running sum passes each thread's share. The
+  // works are whole numbers, so the blocks' totals add up exactly.
   std::vector<double>& work = row_work_;
   work.resize(n);
   std::vector<double> block_work(static_cast<std::size_t>(threads_), 0.0);
@@ -217,20 +217,10 @@ void PairForces::cut_blocks() {
     equal_cuts();
     return;
   }
-  // Each cut's search starts at the equal block where the running sum reaches its share.
-  double sum = 0.0;  // of the rows before i
+  double sum = 0.0;
   std::size_t i = 0;
-  int block = 0;
-  double before_block = 0.0;  // the sum of the equal blocks before `block`
   for (int k = 1; k < threads_; ++k) {
     const double share = total * static_cast<double>(k) / static_cast<double>(threads_);
-    for (; block < threads_ && before_block + block_work[static_cast<std::size_t>(block)] <= share; ++block) {
-      before_block += block_work[static_cast<std::size_t>(block)];
-    }
-    if (const std::size_t first = chunk_edge(n, threads_, block); i < first) {
-      i = first;
-      sum = before_block;
-    }
     while (i < n && sum + work[i] <= share) sum += work[i++];
     edges_[static_cast<std::size_t>(k)] = i;
   }
