@@ -81,6 +81,7 @@ struct Options {
   std::uint64_t steps = 1500;
   double max_overlap = 1.0;
   bool team = true;
+  bool team_needs_a_core_each = true;
   bool kicks = false;  // a tuned random acceleration in place of rescaling
   std::size_t particles = 1200;
   std::size_t drift_zeroes_forces_up_to = SoftEngineSettings{}.drift_zeroes_forces_up_to;
@@ -98,6 +99,7 @@ RunEnd run(const Options& o) {
   settings.threads = o.threads;
   settings.max_overlap = o.max_overlap;
   settings.team = o.team;
+  settings.team_needs_a_core_each = o.team_needs_a_core_each;
   settings.drift_zeroes_forces_up_to = o.drift_zeroes_forces_up_to;
   SoftSphereEngine engine(r.system, law_of(r.system), settings, o.kicks ? static_cast<Driver&>(kicks) : rescale);
   for (int c = 0; c < o.calls && !engine.instability().found; ++c) engine.advance(o.steps);
@@ -179,6 +181,29 @@ TEST(SoftEngineThreads, TheTeamGivesTheBitsOfTheOrdinaryPath) {
       EXPECT_EQ(team.sums.dissipation, ordinary.sums.dissipation) << kicks << " " << calls;
       EXPECT_EQ(team.sums.potential, ordinary.sums.potential) << kicks << " " << calls;
       EXPECT_GT(team.sums.dissipation, 0.0) << "the last step's stress sums were made";
+    }
+  }
+}
+
+// Teams larger than this machine may have cores, run anyway: after the pair loop a thread
+// then waits for two or three threads before it, not one, and a block's deferred forces
+// come from several earlier blocks. The kicks' parts, drawn only by a team, show that it ran.
+TEST(SoftEngineThreads, TeamsOfThreeAndFourThreadsGiveTheBitsOfTheOrdinaryPath) {
+  for (const int threads : {3, 4}) {
+    for (const bool kicks : {false, true}) {
+      Options o{threads, 3, 150};
+      o.kicks = kicks;
+      o.team_needs_a_core_each = false;
+      const RunEnd team = run(o);
+      o.team = false;
+      const RunEnd ordinary = run(o);
+      ASSERT_GE(team.builds, 2U) << threads;
+      if (kicks) EXPECT_GE(team.kick_parts_drawn_ahead, 400U) << threads << ": the team ran most steps";
+      EXPECT_EQ(ordinary.kick_parts_drawn_ahead, 0U) << threads;
+      EXPECT_EQ(team.system.particles.x, ordinary.system.particles.x) << threads << " " << kicks;
+      EXPECT_EQ(team.system.particles.vy, ordinary.system.particles.vy) << threads << " " << kicks;
+      EXPECT_EQ(team.sums.virial_contact, ordinary.sums.virial_contact) << threads << " " << kicks;
+      EXPECT_EQ(team.sums.dissipation, ordinary.sums.dissipation) << threads << " " << kicks;
     }
   }
 }

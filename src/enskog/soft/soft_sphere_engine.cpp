@@ -253,7 +253,8 @@ bool SoftSphereEngine::team_usable() const {
 #ifdef _OPENMP
   // Threads that spin need a core each; a driver that acts on synchronised velocities
   // needs the threads for its pass, and so do sheared runs, whose drivers always do.
-  return settings_.team && chunks_ > 1 && chunks_ <= omp_get_num_procs() && driver_folds_ && !system_.box.sheared();
+  const bool cores = chunks_ <= omp_get_num_procs() || !settings_.team_needs_a_core_each;
+  return settings_.team && chunks_ > 1 && cores && driver_folds_ && !system_.box.sheared();
 #else
   return false;
 #endif

@@ -35,6 +35,10 @@ struct SoftEngineSettings {
   // there is a core per thread, no shear and a driver that only rescales or adds kicks);
   // false: a parallel region per loop, as on one thread. The same bits either way.
   bool team = true;
+  // The team only where OpenMP counts a core for each thread; false: on fewer cores too,
+  // where a thread that waits for a descheduled one spins and then yields (slow: for
+  // tests of teams larger than the machine).
+  bool team_needs_a_core_each = true;
   // Where a thread's chunk holds at most this many particles, the drift zeroes each force
   // as it reads it for the last time, for the pair loop to add the new one to; above, the
   // pair loop clears its block first, a pass of its own, which is then faster: it leaves
