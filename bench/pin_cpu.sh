@@ -1,3 +1,4 @@
+# shellcheck shell=bash disable=SC2034  # pin is read by the scripts that source this file
 # Sourced by the bench scripts: sets the array `pin` to the command prefix that runs a
 # program on one core, PIN_CPU (default: the first core this shell may run on; set it
 # empty for no pinning, or where taskset is missing, pin is empty).
