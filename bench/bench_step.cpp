@@ -24,6 +24,14 @@ System paper_system(std::size_t n) {
   return s;
 }
 
+// The settings `enskog run` gives the paper's system: its skin at phi = 0.54.
+SoftEngineSettings paper_settings(int threads = 1) {
+  SoftEngineSettings settings;
+  settings.skin = soft_default_skin(0.54);
+  settings.threads = threads;
+  return settings;
+}
+
 NormalContactLaw paper_law(const System& s) {
   ContactSettings c;
   c.restitution = 0.9;
@@ -34,9 +42,7 @@ void BM_Step(benchmark::State& state) {
   const auto n = static_cast<std::size_t>(state.range(0));
   System s = paper_system(n);
   RescaleDriver rescale(1.0);
-  SoftEngineSettings settings;
-  settings.threads = static_cast<int>(state.range(1));
-  SoftSphereEngine engine(s, paper_law(s), settings, rescale);
+  SoftSphereEngine engine(s, paper_law(s), paper_settings(static_cast<int>(state.range(1))), rescale);
   engine.advance(2000);  // leave the lattice before timing
   for (auto _ : state) engine.advance(100);
   state.SetItemsProcessed(state.iterations() * 100 * static_cast<std::int64_t>(n));
@@ -116,7 +122,7 @@ void BM_StepRandomAcceleration(benchmark::State& state) {
   RandomAccelerationSettings driven;
   driven.amplitude = tuned_amplitude;
   RandomAccelerationDriver driver(driven);
-  SoftSphereEngine engine(s, paper_law(s), SoftEngineSettings{}, driver);
+  SoftSphereEngine engine(s, paper_law(s), paper_settings(), driver);
   engine.advance(2000);
   for (auto _ : state) engine.advance(100);
   state.SetItemsProcessed(state.iterations() * 100 * static_cast<std::int64_t>(n));
@@ -129,10 +135,10 @@ void BM_VerletBuild(benchmark::State& state) {
   {
     // Melted first: the FCC start has no pair within the list range.
     RescaleDriver rescale(1.0);
-    SoftSphereEngine engine(s, paper_law(s), SoftEngineSettings{}, rescale);
+    SoftSphereEngine engine(s, paper_law(s), paper_settings(), rescale);
     engine.advance(2000);
   }
-  VerletList list(2.0, 0.1, true, static_cast<int>(state.range(1)));
+  VerletList list(2.0, paper_settings().skin, true, static_cast<int>(state.range(1)));
   for (auto _ : state) list.build(s);
   state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(n));
 }

@@ -9,6 +9,7 @@
 #include "../test_support.hpp"
 #include "enskog/config/run_config.hpp"
 #include "enskog/core/error.hpp"
+#include "enskog/core/units.hpp"
 
 namespace enskog {
 namespace {
@@ -145,12 +146,28 @@ TEST(RunConfig, SoftModelConvertsTimesToSteps) {
   // The times are resolved from the step counts, so both kinds agree.
   EXPECT_DOUBLE_EQ(c.run.time, 40000 * 5e-5);
   EXPECT_DOUBLE_EQ(c.run.sample_interval, 200 * 5e-5);
-  EXPECT_DOUBLE_EQ(c.run.skin, soft_default_skin);
+  EXPECT_DOUBLE_EQ(c.run.skin, soft_default_skin(c.system.phi));
   // The resolved table holds the steps and reads back to the same run.
   const RunConfig again = parse_run_config(c.to_toml());
   EXPECT_EQ(again.run.steps, 40000);
   EXPECT_EQ(again.run.sample_every, 200);
   EXPECT_EQ(again.run.equilibration_steps, 10000);
+}
+
+// The soft skin left out follows phi: thick in a dilute gas, thin in a dense one, within
+// its bounds; one given is kept.
+TEST(RunConfig, SoftSkinLeftOutFollowsThePackingFraction) {
+  const double d = units::diameter;
+  EXPECT_DOUBLE_EQ(soft_default_skin(0.3), 0.05 * d);
+  EXPECT_DOUBLE_EQ(soft_default_skin(0.2), 0.075 * d);
+  EXPECT_DOUBLE_EQ(soft_default_skin(0.01), 0.15 * d);
+  EXPECT_DOUBLE_EQ(soft_default_skin(0.54), 0.035 * d);
+  for (double phi = 0.02; phi < 0.6; phi += 0.02) EXPECT_GE(soft_default_skin(phi), soft_default_skin(phi + 0.02));
+  const RunConfig dense = parse_run_config(parse("[system]\nphi = 0.54\n"));
+  const RunConfig dilute = parse_run_config(parse("[system]\nphi = 0.1\n"));
+  EXPECT_DOUBLE_EQ(dense.run.skin, soft_default_skin(0.54));
+  EXPECT_DOUBLE_EQ(dilute.run.skin, soft_default_skin(0.1));
+  EXPECT_DOUBLE_EQ(parse_run_config(parse("[system]\nphi = 0.1\n[run]\nskin = 0.12\n")).run.skin, 0.12);
 }
 
 TEST(RunConfig, HardModelKeepsTimesAndItsOwnDefaults) {

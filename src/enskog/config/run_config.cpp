@@ -193,7 +193,7 @@ void resolve_model_keys(RunConfig& c, const KeyReader& keys) {
                   (hard ? "soft" : "hard") + " model)");
     }
   }
-  if (!keys.has("run.skin")) c.run.skin = hard ? hard_default_skin(c.system.phi) : soft_default_skin;
+  if (!keys.has("run.skin")) c.run.skin = hard ? hard_default_skin(c.system.phi) : soft_default_skin(c.system.phi);
   if (c.shear.rate != 0.0 && !keys.has("measure.rdf_every")) c.measure.rdf_every = 0;  // see validate_shear
   if (hard) return;
   // Soft model: times are an alternative to step counts, not an addition.
@@ -501,6 +501,11 @@ std::vector<std::string> init_velocity_names() { return {"auto", "file", "maxwel
 std::vector<std::string> snapshot_format_names() { return {"both", "vtp", "xyz"}; }
 
 double hard_default_skin(double phi) { return std::clamp(2.0 - 4.0 * (phi - 0.3), 0.8, 2.4); }
+
+double soft_default_skin(double phi) {
+  const double d = units::diameter;
+  return std::clamp(0.015 * d / phi, 0.035 * d, 0.15 * d);
+}
 
 toml::table RunConfig::to_toml() const {
   toml::array times;

@@ -57,7 +57,7 @@ struct RunSettings {
   double time = 200.0;
   double sample_interval = 0.2;
   std::int64_t seed = 1;
-  double skin = 0.1;  // soft: measured fastest at phi = 0.3 and 0.54; hard: see hard_default_skin
+  double skin = 0.1;  // left out: soft_default_skin or hard_default_skin at system.phi
   std::int64_t threads = 1;
   double max_overlap = 0.05;  // soft: a larger overlap (in units of d) stops the run as unstable
   // Checkpoints (besides the one at the end): every checkpoint_every steps (soft) or
@@ -67,7 +67,12 @@ struct RunSettings {
   double checkpoint_interval = 0.0;
   double checkpoint_seconds = 60.0;
 };
-inline constexpr double soft_default_skin = 0.1;
+// The soft model's Verlet skin: 0.015 d / phi, held in [0.035 d, 0.15 d]. A dilute gas's
+// rows are short, so the builds dominate and a thick skin saves them; a dense gas's rows
+// are long and a thin one saves pairs. At N = 32 000 (bench/skin_scan.sh) the fastest of
+// the skins tried was 0.3-0.4 at phi = 0.05, 0.25-0.3 at 0.1, 0.16 at 0.2, 0.1-0.13 at
+// 0.3, 0.07-0.085 at 0.45 and 0.07 at 0.54 (in length units, d = 2).
+double soft_default_skin(double phi);
 // The hard model's neighbour shell, fastest measured at phi = 0.3 (2.0) and 0.45 (1.4)
 // with bench/edmd_speed.sh, interpolated linearly in phi and held in [0.8, 2.4].
 double hard_default_skin(double phi);

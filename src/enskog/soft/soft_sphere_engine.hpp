@@ -25,7 +25,7 @@ namespace enskog {
 
 struct SoftEngineSettings {
   double dt = 1e-4;
-  double skin = 0.1;  // Verlet skin, in length units
+  double skin = 0.1;  // Verlet skin, in length units (`enskog run` takes soft_default_skin(phi))
   int threads = 1;
   bool sort_by_cell = true;
   // advance() stops at the first step whose largest overlap exceeds this (length units)
