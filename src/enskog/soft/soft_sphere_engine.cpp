@@ -253,8 +253,9 @@ bool SoftSphereEngine::team_usable() const {
 #ifdef _OPENMP
   // Threads that spin need a core each; a driver that acts on synchronised velocities
   // needs the threads for its pass, and so do sheared runs, whose drivers always do.
-  const bool cores = chunks_ <= omp_get_num_procs() || !settings_.team_needs_a_core_each;
-  return settings_.team && chunks_ > 1 && cores && driver_folds_ && !system_.box.sheared();
+  // Asked every step on the ordinary path: omp_get_num_procs is a system call, so last.
+  if (!settings_.team || chunks_ <= 1 || !driver_folds_ || system_.box.sheared()) return false;
+  return !settings_.team_needs_a_core_each || chunks_ <= omp_get_num_procs();
 #else
   return false;
 #endif
