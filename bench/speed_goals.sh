@@ -19,7 +19,8 @@
 # after it: the VM may move the vCPUs in between) and the slower one's one-thread rate
 # over the faster one's (BM_Step/32000/1 pinned to each in turn). A benchmark whose other
 # code is missing (LAMMPS from `scripts/setup --bench`; a clone of
-# github.com/FSmallenburg/EDMD in SMALLENBURG_EDMD) is skipped, and said so. The benchmarks' own output is kept in OUT.
+# github.com/FSmallenburg/EDMD in SMALLENBURG_EDMD) is skipped, and said so. The
+# benchmarks' own output is kept in OUT.
 # About 13 minutes on an AMD EPYC, 2 vCPUs, with the reproduction (QUICK=1, 2.5 minutes
 # there).
 #
