@@ -19,9 +19,8 @@ void reorder_particles(Particles& p, const std::vector<std::uint32_t>& order, in
   // One array at a time through one array's scratch, written back in place (the arrays
   // keep the page offsets they were given); each thread gathers and writes back the chunk
   // of the new store it drifts next, whose lines then start in its own core's cache.
-#pragma omp parallel num_threads(chunks) if (chunks > 1)
-  {
-    const auto [team, me] = team_place();
+  // `meet` is the team's barrier between the passes.
+  const auto reorder = [&](int team, int me, auto&& meet) {
     for (ParticleArray* array : arrays) {
       for (int k = me; k < chunks; k += team) {
         const double* __restrict from = array->data();
@@ -30,17 +29,30 @@ void reorder_particles(Particles& p, const std::vector<std::uint32_t>& order, in
         const std::size_t end = chunk_edge(n, chunks, k + 1);
         for (std::size_t i = chunk_edge(n, chunks, k); i < end; ++i) to[i] = from[new_to_old[i]];
       }
-#pragma omp barrier
+      meet();
       for (int k = me; k < chunks; k += team) {
         const auto begin = static_cast<std::ptrdiff_t>(chunk_edge(n, chunks, k));
         const auto end = static_cast<std::ptrdiff_t>(chunk_edge(n, chunks, k + 1));
         std::copy(scratch.begin() + begin, scratch.begin() + end, array->begin() + begin);
       }
-#pragma omp barrier
+      meet();
     }
     for (int k = me; k < chunks; k += team) {
       const std::size_t end = chunk_edge(n, chunks, k + 1);
       for (std::size_t i = chunk_edge(n, chunks, k); i < end; ++i) ids[i] = p.id[order[i]];
+    }
+  };
+  // One thread without an OpenMP region: a region of one still ends each barrier in a
+  // futex wake, a system call (18 of them a list build).
+  if (chunks == 1) {
+    reorder(1, 0, [] {});
+  } else {
+#pragma omp parallel num_threads(chunks)
+    {
+      const auto [team, me] = team_place();
+      reorder(team, me, [] {
+#pragma omp barrier
+      });
     }
   }
   p.id.swap(ids);
