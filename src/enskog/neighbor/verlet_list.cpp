@@ -110,13 +110,21 @@ void VerletList::build_rows_from_cells(const System& system, const CellList& cel
         if (out.size() < w + (last - first)) out.resize(std::max<std::size_t>(2 * out.size(), w + (last - first)));
         w = append_in_range(out.data(), w, x, y, z, first, last, ix, iy, iz, range2, code);
       };
+      // A layer or row of cells that ends before i + 1 holds no partner (the store is in
+      // cell order): four of the nine rows, unless they wrap, skipped at one comparison.
+      const auto plane = static_cast<std::size_t>(nc) * static_cast<std::size_t>(nc);
       for (int oz = -1; oz <= 1; ++oz) {
         int sz = 0;
         const int nz = CellList::wrap_cell(cz + oz, nc, sz);
+        if (start[plane * (static_cast<std::size_t>(nz) + 1)] <= after_i) continue;
         const double iz = z[i] + sz * length;  // r_ij = r_i - r_j + s L (+ s_y offset)
         for (int oy = -1; oy <= 1; ++oy) {
           int sy = 0;
           const int ny = CellList::wrap_cell(cy + oy, nc, sy);
+          const std::size_t row =
+              static_cast<std::size_t>(nc) *
+              (static_cast<std::size_t>(ny) + static_cast<std::size_t>(nc) * static_cast<std::size_t>(nz));
+          if (start[row + static_cast<std::size_t>(nc)] <= after_i) continue;
           // Across the sliding boundary i's image is displaced by sy * offset in x: scan
           // the cells around the displaced x (with |offset| <= L/2 and at least three
           // cells a side, the image's total x shift stays in {-1, 0, 1}).
@@ -124,9 +132,6 @@ void VerletList::build_rows_from_cells(const System& system, const CellList& cel
           const double periods = sy == 0 ? 0.0 : std::floor(xi / length);
           const int cxi = sy == 0 ? cx : cells.cell_coordinate(xi - periods * length);
           const double iy = y[i] + sy * length;
-          const std::size_t row =
-              static_cast<std::size_t>(nc) *
-              (static_cast<std::size_t>(ny) + static_cast<std::size_t>(nc) * static_cast<std::size_t>(nz));
           if (cxi >= 1 && cxi + 1 < nc) {
             // No wrap in x: the three cells are consecutive in the store, one run.
             const int sx = -static_cast<int>(periods);
