@@ -23,14 +23,14 @@ read -r rho gamman < <(awk -v phi=$phi -v e=$e -v kn=$kn 'BEGIN { pi = atan2(0, 
   meff = m / 2; le = log(e); printf "%.12g %.12g\n", phi / m, 2 * sqrt(kn / meff) * (-le) / sqrt(pi * pi + le * le) }')
 # shellcheck source=median.sh
 source "$here/median.sh"
+# shellcheck source=paper_run.sh
+source "$here/paper_run.sh"
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 printf "%8s %14s %14s %7s %16s %8s %15s\n" N enskog_1core lammps_1core ratio enskog_2threads speedup median_speedup
 for n in "${sizes[@]}"; do
   c=$(awk -v n="$n" 'BEGIN { printf "%d", (n / 4) ^ (1 / 3) + 0.5 }')
-  # Timed after the FCC start has melted: the number of contacts saturates by t = 0.3
-  # (3000 steps) at every N, y by t = 1. Then a few seconds of LAMMPS at each size.
-  if ((n <= 4000)); then neq=20000 nprod=100000; elif ((n <= 32000)); then neq=5000 nprod=5000; else neq=5000 nprod=1000; fi
+  paper_run_lengths "$n"
   lammps_rate() {
     (cd "$work" && lmp -in "$here/lammps/in.enskog_bench" -log "lammps_$n.log" -screen none -var c "$c" -var rho "$rho" \
        -var kn "$kn" -var gamman "$gamman" -var seed 4242 -var neq "$neq" -var nprod "$nprod" -var shear "${SHEAR:-0}")
@@ -38,21 +38,18 @@ for n in "${sizes[@]}"; do
     awk -v n="$n" '/^Performance:/ { r = $(NF - 1) } END { printf "%.4g", r * n }' "$work/lammps_$n.log"
   }
   enskog_rate() {
-    "$enskog" run "$root/examples/paper_dense_inelastic.toml" --out "$work/enskog_${n}_$1" --force --quiet \
-      --set system.n_particles="$n" --set run.equilibration_steps="$neq" --set run.steps="$nprod" \
-      --set run.threads="$1" --set measure.histogram_times=[] --set measure.rdf_every=0 \
-      --set shear.rate="${SHEAR:-0}" >/dev/null
-    awk -F: '/particle_steps_per_second/ { gsub(/[ ,]/, "", $2); printf "%.4g", $2 }' "$work/enskog_${n}_$1/summary.json"
+    printf "%.4g" "$(paper_run_rate "$work/enskog_${n}_$1" --set system.n_particles="$n" \
+      --set run.equilibration_steps="$neq" --set run.steps="$nprod" --set run.threads="$1" \
+      --set shear.rate="${SHEAR:-0}")"
   }
-  best() { awk -v a="$1" -v b="$2" 'BEGIN { print (a + 0 > b + 0) ? a : b }'; }
   lammps=0 one=0 two=0 pairs=()
   for ((r = 0; r < ${REPEATS:-3}; r++)); do
-    lammps=$(best "$lammps" "$(lammps_rate)")
+    lammps=$(larger "$lammps" "$(lammps_rate)")
     this_one=$(enskog_rate 1)
-    one=$(best "$one" "$this_one")
+    one=$(larger "$one" "$this_one")
     if ((n >= 32000)); then
       this_two=$(enskog_rate 2)
-      two=$(best "$two" "$this_two")
+      two=$(larger "$two" "$this_two")
       pairs+=("$(awk -v a="$this_two" -v b="$this_one" 'BEGIN { print a / b }')")
     fi
   done

@@ -19,6 +19,8 @@ threads=${THREADS:-1}
 ((threads == 1)) || pin=()
 # shellcheck source=median.sh
 source "$here/median.sh"
+# shellcheck source=paper_run.sh
+source "$here/paper_run.sh"
 sizes=("$@")
 ((${#sizes[@]})) || sizes=(500 32000)
 work=$(mktemp -d)
@@ -29,19 +31,16 @@ for n in "${sizes[@]}"; do
   # Equilibration long enough for the amplitude's tuning windows (2000 steps each).
   if ((n <= 4000)); then neq=20000 nprod=100000; else neq=10000 nprod=5000; fi
   rate() {
-    "${pin[@]}" "$enskog" run "$root/examples/paper_dense_inelastic.toml" --out "$work/$1_$n" --force --quiet \
-      --set system.n_particles="$n" --set drive.kind="\"$1\"" --set run.equilibration_steps="$neq" \
-      --set run.steps="$nprod" --set run.threads="$threads" --set measure.histogram_times=[] --set measure.rdf_every=0 \
-      >/dev/null
-    field "$work/$1_$n/summary.json" 'd["performance"]["particle_steps_per_second"]'
+    paper_run_rate "$work/$1_$n" --set system.n_particles="$n" --set drive.kind="\"$1\"" \
+      --set run.equilibration_steps="$neq" --set run.steps="$nprod" --set run.threads="$threads"
   }
   best_r=0 best_a=0 ratios=()
   for ((k = 0; k < ${REPEATS:-3}; k++)); do
     r=$(rate rescale)
     a=$(rate random_acceleration)
     ratios+=("$(awk -v a="$a" -v r="$r" 'BEGIN { print a / r }')")
-    best_r=$(awk -v x="$best_r" -v y="$r" 'BEGIN { print (y > x) ? y : x }')
-    best_a=$(awk -v x="$best_a" -v y="$a" 'BEGIN { print (y > x) ? y : x }')
+    best_r=$(larger "$best_r" "$r")
+    best_a=$(larger "$best_a" "$a")
   done
   median=$(median "${ratios[@]}")
   t_random=$(field "$work/random_acceleration_$n/summary.json" 'd["T"]["mean"]')

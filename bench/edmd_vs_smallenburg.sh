@@ -86,8 +86,8 @@ for point in "${points[@]}"; do
     read -r c2 w2 <<<"$(run_theirs "$long")"
     theirs=$(awk -v c1="$c1" -v c2="$c2" -v w1="$w1" -v w2="$w2" 'BEGIN { printf "%.6g", (c2 - c1) / (w2 - w1) }')
     ratios+=("$(awk -v a="$ours" -v b="$theirs" 'BEGIN { print a / b }')")
-    best_ours=$(awk -v x="$best_ours" -v y="$ours" 'BEGIN { print (y > x) ? y : x }')
-    best_theirs=$(awk -v x="$best_theirs" -v y="$theirs" 'BEGIN { print (y > x) ? y : x }')
+    best_ours=$(larger "$best_ours" "$ours")
+    best_theirs=$(larger "$best_theirs" "$theirs")
   done
   printf "%6d %5.2f %14.4g %14.4g %7.3f %13.3f\n" "$n" "$phi" "$best_ours" "$best_theirs" \
     "$(awk -v a="$best_ours" -v b="$best_theirs" 'BEGIN { print a / b }')" "$(median "${ratios[@]}")"

@@ -45,8 +45,8 @@ for model in soft hard; do
     r=$("${model}_run")
     b=$("${model}_bare")
     ratios+=("$(awk -v r="$r" -v b="$b" 'BEGIN { print r / b }')")
-    best_run=$(awk -v x="$best_run" -v y="$r" 'BEGIN { print (y > x) ? y : x }')
-    best_bare=$(awk -v x="$best_bare" -v y="$b" 'BEGIN { print (y > x) ? y : x }')
+    best_run=$(larger "$best_run" "$r")
+    best_bare=$(larger "$best_bare" "$b")
   done
   median=$(median "${ratios[@]}")
   printf "%5s %14.4g %14.4g %7.3f %13.3f\n" "$model" "$best_run" "$best_bare" \

@@ -15,7 +15,11 @@ n=$1
 shift
 skins=("$@")
 threads=${THREADS:-1} phi=${PHI:-0.54}
-if ((n <= 4000)); then neq=20000 nprod=100000; elif ((n <= 32000)); then neq=5000 nprod=5000; else neq=5000 nprod=1000; fi
+# shellcheck source=median.sh
+source "$here/median.sh"
+# shellcheck source=paper_run.sh
+source "$here/paper_run.sh"
+paper_run_lengths "$n"
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 declare -A best
@@ -23,13 +27,11 @@ echo "N = $n, phi = $phi, $threads thread(s), $neq + $nprod steps; particle-step
 for ((r = 0; r < ${REPEATS:-2}; r++)); do
   line="round $((r + 1)):"
   for skin in "${skins[@]}"; do
-    "$enskog" run "$root/examples/paper_dense_inelastic.toml" --out "$work/run" --force --quiet \
-      --set system.n_particles="$n" --set system.phi="$phi" --set run.skin="$skin" \
-      --set run.equilibration_steps="$neq" --set run.steps="$nprod" --set run.threads="$threads" \
-      --set measure.histogram_times=[] --set measure.rdf_every=0 >/dev/null
-    rate=$(awk -F: '/particle_steps_per_second/ { gsub(/[ ,]/, "", $2); printf "%.4g", $2 }' "$work/run/summary.json")
+    rate=$(printf "%.4g" "$(paper_run_rate "$work/run" --set system.n_particles="$n" --set system.phi="$phi" \
+      --set run.skin="$skin" --set run.equilibration_steps="$neq" --set run.steps="$nprod" \
+      --set run.threads="$threads")")
     line="$line  $skin: $rate"
-    best[$skin]=$(awk -v a="${best[$skin]:-0}" -v b="$rate" 'BEGIN { print (b + 0 > a + 0) ? b : a }')
+    best[$skin]=$(larger "${best[$skin]:-0}" "$rate")
   done
   echo "$line"
 done

@@ -16,8 +16,9 @@
 # N = 32 000 and compare_lammps.sh's enskog / LAMMPS on one core are shown without a
 # target. Beside two threads / one come rows about the two CPUs, which that speed-up
 # follows: a cache line's round trip between them (BM_CoreRoundTrip, just before and just
-# after it: the VM may move the vCPUs in between) and the slower one's one-thread rate
-# over the faster one's (BM_Step/32000/1 pinned to each in turn). A benchmark whose other
+# after it: the VM may move the vCPUs in between), the slower one's one-thread rate over
+# the faster one's (BM_Step/32000/1 pinned to each in turn) and what both give at once
+# (that step on each CPU at the same time, the two rates added, over the faster's alone). A benchmark whose other
 # code is missing (LAMMPS from `scripts/setup --bench`; a clone of
 # github.com/FSmallenburg/EDMD in SMALLENBURG_EDMD) is skipped, and said so. The
 # benchmarks' own output is kept in OUT.
@@ -122,6 +123,20 @@ if command -v taskset >/dev/null; then
   done
   echo "== one thread on CPU 0 / CPU 1, slower / faster: ${cpu_ratios[*]}"
   rows+=("slower CPU / faster, one thread|N = 32000|$(awk -v s="$slow" -v f="$fast" 'BEGIN { printf "%.3f", s / f }')|$(median "${cpu_ratios[@]}")|-|none")
+  # And what the two CPUs give together: the same step on both at once, one process
+  # each, their rates added, over the faster CPU's alone. Two vCPUs that are one core's
+  # two hardware threads share its units and give about 1.2, whatever lscpu in the VM
+  # says; two threads / one does not get far beyond this ratio.
+  together=()
+  for ((k = 0; k < REPEATS; k++)); do
+    one_cpu_rate 0 >"$out/cpu0_together.txt" &
+    b=$(one_cpu_rate 1)
+    wait
+    a=$(<"$out/cpu0_together.txt")
+    together+=("$(awk -v a="$a" -v b="$b" -v f="$fast" 'BEGIN { printf "%.3f", (a + b) / f }')")
+  done
+  echo "== one thread on CPU 0 and one on CPU 1 at once, their sum / the faster alone: ${together[*]}"
+  rows+=("both CPUs at once / one alone|N = 32000, a thread each|$(printf "%s\n" "${together[@]}" | sort -g | tail -n 1)|$(median "${together[@]}")|-|none")
 fi
 
 if [[ ${QUICK:-0} == 1 ]]; then
