@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <optional>
 
@@ -54,9 +55,13 @@ void run_hard_model(RunContext& ctx) {
   HardSphereEngine engine(system, settings);
 
   std::uint64_t actions = 0;
-  const auto next_action = [&] { return static_cast<double>(actions + 1) * interval; };
   const bool sheared = system.box.sheared();
   const bool undriven = config.drive.kind == "none";
+  // An undriven gas is not stopped for actions: each stop moves every particle to its
+  // time and into the System (at the default interval, 6 % of an elastic run at N = 500).
+  const auto next_action = [&] {
+    return undriven ? std::numeric_limits<double>::infinity() : static_cast<double>(actions + 1) * interval;
+  };
   const auto act = [&] {
     const double kinetic = engine.kinetic_energy();
     if (sheared) {
