@@ -22,7 +22,7 @@
 # code is missing (LAMMPS from `scripts/setup --bench`; a clone of
 # github.com/FSmallenburg/EDMD in SMALLENBURG_EDMD) is skipped, and said so. The
 # benchmarks' own output is kept in OUT.
-# About 13 minutes on an AMD EPYC, 2 vCPUs, with the reproduction (QUICK=1, 2.5 minutes
+# About 10 minutes on an AMD EPYC, 2 vCPUs, with the reproduction (QUICK=1, 2 minutes
 # there).
 #
 # usage: [REPEATS=3] [SMALLENBURG_EDMD=clone] [QUICK=1] [OUT=dir] bench/speed_goals.sh
