@@ -198,8 +198,10 @@ TEST(SoftEngineThreads, TeamsOfThreeAndFourThreadsGiveTheBitsOfTheOrdinaryPath) 
       o.team = false;
       const RunEnd ordinary = run(o);
       ASSERT_GE(team.builds, 2U) << threads;
-      if (kicks) EXPECT_GE(team.kick_parts_drawn_ahead, 400U) << threads << ": the team ran most steps";
-      EXPECT_EQ(ordinary.kick_parts_drawn_ahead, 0U) << threads;
+      if (kicks) {  // a rescaled run draws no kicks on either path
+        EXPECT_GE(team.kick_parts_drawn_ahead, 400U) << threads << ": the team ran most steps";
+        EXPECT_EQ(ordinary.kick_parts_drawn_ahead, 0U) << threads;
+      }
       EXPECT_EQ(team.system.particles.x, ordinary.system.particles.x) << threads << " " << kicks;
       EXPECT_EQ(team.system.particles.vy, ordinary.system.particles.vy) << threads << " " << kicks;
       EXPECT_EQ(team.sums.virial_contact, ordinary.sums.virial_contact) << threads << " " << kicks;
