@@ -57,8 +57,8 @@ void run_hard_model(RunContext& ctx) {
   std::uint64_t actions = 0;
   const bool sheared = system.box.sheared();
   const bool undriven = config.drive.kind == "none";
-  // An undriven gas is not stopped for actions: each stop moves every particle to its
-  // time and into the System (at the default interval, 6 % of an elastic run at N = 500).
+  // An undriven gas is not stopped for actions: each stop is a pass over every particle,
+  // moved to its time and into the System, for a driver that does nothing.
   const auto next_action = [&] {
     return undriven ? std::numeric_limits<double>::infinity() : static_cast<double>(actions + 1) * interval;
   };
