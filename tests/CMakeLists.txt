@@ -57,28 +57,32 @@ set_tests_properties(layers.includes_go_down layers.check_fails_on_an_upward_inc
 # mmap: 5-18 seen). Two threads, whose list builds wake the OpenMP pool, under one a step
 # (the team's step makes none; a step outside the team, two OpenMP regions, makes four).
 # Alone: a team whose threads wait for a busy core yields it.
-set(enskog_step_calls ${CMAKE_SOURCE_DIR}/tests/unit/check_step_system_calls.sh $<TARGET_FILE:enskog>)
-set(enskog_examples ${CMAKE_SOURCE_DIR}/examples)
-add_test(NAME step_system_calls.soft_rescale
-         COMMAND ${enskog_step_calls} ${enskog_examples}/paper_dense_inelastic.toml run.steps 20000 60000 1e-3
-                 --set run.equilibration_steps=2000)
-add_test(NAME step_system_calls.soft_random_acceleration
-         COMMAND ${enskog_step_calls} ${enskog_examples}/random_acceleration.toml run.steps 20000 60000 1e-3
-                 --set run.equilibration_steps=2000)
-add_test(NAME step_system_calls.soft_cohesive
-         COMMAND ${enskog_step_calls} ${enskog_examples}/cohesive.toml run.steps 20000 60000 1e-3
-                 --set run.equilibration_steps=2000)
-add_test(NAME step_system_calls.hard
-         COMMAND ${enskog_step_calls} ${enskog_examples}/hard_spheres.toml run.time 100 300 0.1
-                 --set run.equilibration_time=5)
-add_test(NAME step_system_calls.soft_two_threads
-         COMMAND ${enskog_step_calls} ${enskog_examples}/paper_dense_inelastic.toml run.steps 1000 3000 1
-                 --set run.equilibration_steps=500 --set system.n_particles=16384 --set run.threads=2)
-set_tests_properties(step_system_calls.soft_rescale step_system_calls.soft_random_acceleration
-                     step_system_calls.soft_cohesive step_system_calls.hard PROPERTIES LABELS unit TIMEOUT 300
-                                                                                      SKIP_RETURN_CODE 77)
-set_tests_properties(step_system_calls.soft_two_threads PROPERTIES LABELS unit TIMEOUT 300 SKIP_RETURN_CODE 77
-                                                                   RUN_SERIAL TRUE)
+# Not in sanitizer builds: LeakSanitizer does not run under ptrace, and the check is of
+# the release build's loops.
+if(NOT CMAKE_EXE_LINKER_FLAGS MATCHES "sanitize")
+  set(enskog_step_calls ${CMAKE_SOURCE_DIR}/tests/unit/check_step_system_calls.sh $<TARGET_FILE:enskog>)
+  set(enskog_examples ${CMAKE_SOURCE_DIR}/examples)
+  add_test(NAME step_system_calls.soft_rescale
+           COMMAND ${enskog_step_calls} ${enskog_examples}/paper_dense_inelastic.toml run.steps 20000 60000 1e-3
+                   --set run.equilibration_steps=2000)
+  add_test(NAME step_system_calls.soft_random_acceleration
+           COMMAND ${enskog_step_calls} ${enskog_examples}/random_acceleration.toml run.steps 20000 60000 1e-3
+                   --set run.equilibration_steps=2000)
+  add_test(NAME step_system_calls.soft_cohesive
+           COMMAND ${enskog_step_calls} ${enskog_examples}/cohesive.toml run.steps 20000 60000 1e-3
+                   --set run.equilibration_steps=2000)
+  add_test(NAME step_system_calls.hard
+           COMMAND ${enskog_step_calls} ${enskog_examples}/hard_spheres.toml run.time 100 300 0.1
+                   --set run.equilibration_time=5)
+  add_test(NAME step_system_calls.soft_two_threads
+           COMMAND ${enskog_step_calls} ${enskog_examples}/paper_dense_inelastic.toml run.steps 1000 3000 1
+                   --set run.equilibration_steps=500 --set system.n_particles=16384 --set run.threads=2)
+  set_tests_properties(step_system_calls.soft_rescale step_system_calls.soft_random_acceleration
+                       step_system_calls.soft_cohesive step_system_calls.hard PROPERTIES LABELS unit TIMEOUT 300
+                                                                                        SKIP_RETURN_CODE 77)
+  set_tests_properties(step_system_calls.soft_two_threads PROPERTIES LABELS unit TIMEOUT 300 SKIP_RETURN_CODE 77
+                                                                     RUN_SERIAL TRUE)
+endif()
 # docs/cli.md's command reference is what the program's --help prints.
 add_test(NAME docs.cli_matches_help COMMAND ${CMAKE_SOURCE_DIR}/scripts/cli-help --check $<TARGET_FILE:enskog>)
 set_tests_properties(docs.cli_matches_help PROPERTIES LABELS unit)
