@@ -18,8 +18,8 @@
 # follows: a cache line's round trip between them (BM_CoreRoundTrip, just before and just
 # after it: the VM may move the vCPUs in between), the slower one's one-thread rate over
 # the faster one's (BM_Step/32000/1 pinned to each in turn) and what both give at once
-# (that step on each CPU at the same time, the two rates added, over the faster's alone). A benchmark whose other
-# code is missing (LAMMPS from `scripts/setup --bench`; a clone of
+# (that step on each CPU at the same time, the two rates added, over the faster's alone).
+# A benchmark whose other code is missing (LAMMPS from `scripts/setup --bench`; a clone of
 # github.com/FSmallenburg/EDMD in SMALLENBURG_EDMD) is skipped, and said so. The
 # benchmarks' own output is kept in OUT.
 # About 10 minutes on an AMD EPYC, 2 vCPUs, with the reproduction (QUICK=1, 2 minutes
