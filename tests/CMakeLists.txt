@@ -55,7 +55,8 @@ set_tests_properties(layers.includes_go_down layers.check_fails_on_an_upward_inc
 # and the hard model 0.1 per unit of time (it samples twice a unit and collides thousands
 # of times); the longer runs' larger output and samples take a few more (writes, brk,
 # mmap: 5-18 seen). Two threads, whose list builds wake the OpenMP pool, under one a step
-# (the team's step makes none; a step outside the team, two OpenMP regions, about five).
+# (0.17 measured: the team's step makes none; a list build's region and the step after it
+# on the ordinary path about 20; a step outside the team, two OpenMP regions, about five).
 # Alone: a team whose threads wait for a busy core yields it.
 # Not in sanitizer builds: LeakSanitizer does not run under ptrace, and the check is of
 # the release build's loops.

@@ -7,6 +7,7 @@
 #include <tuple>
 #include <vector>
 
+#include "enskog/core/parallel.hpp"
 #include "enskog/core/rng.hpp"
 #include "enskog/init/initial_state.hpp"
 #include "enskog/neighbor/cell_list.hpp"
@@ -84,20 +85,49 @@ INSTANTIATE_TEST_SUITE_P(States, SearchAgreement,
                          ::testing::Values(std::make_tuple(0.1, false), std::make_tuple(0.3, false),
                                            std::make_tuple(0.45, true), std::make_tuple(0.6, true)));
 
-TEST(VerletList, ThreadedBuildEqualsSerialBuild) {
+// A build by a team (two threads, each with a core here or not; three, more than this
+// machine may have, meet at libgomp's barrier) sorts the store as one thread does and
+// makes the same rows and bands, and counts each row's partners past its chunk.
+class ThreadedBuild : public ::testing::TestWithParam<int> {};
+
+TEST_P(ThreadedBuild, EqualsSerialBuild) {
+  const int threads = GetParam();
   System a = make_positions("random", 2048, 0.5, 2.0, 13);
   System b = a;
   VerletList serial(2.0, 0.2, true, 1);
-  VerletList threaded(2.0, 0.2, true, 2);
-  serial.build(a);
-  threaded.build(b);
-  ASSERT_EQ(serial.pair_count(), threaded.pair_count());
-  for (std::size_t i = 0; i < a.size(); ++i) {
-    const auto r1 = serial.neighbors_of(i);
-    const auto r2 = threaded.neighbors_of(i);
-    ASSERT_TRUE(std::equal(r1.begin(), r1.end(), r2.begin(), r2.end())) << "row " << i;
+  VerletList threaded(2.0, 0.2, true, threads);
+  for (int build = 0; build < 2; ++build) {  // the second from a store already in cell order
+    serial.build(a);
+    threaded.build(b);
+    ASSERT_EQ(a.particles.id, b.particles.id);
+    ASSERT_EQ(a.particles.x, b.particles.x);
+    ASSERT_EQ(serial.pair_count(), threaded.pair_count());
+    const std::size_t n = a.size();
+    for (std::size_t i = 0; i < n; ++i) {
+      const auto r1 = serial.neighbors_of(i);
+      const auto r2 = threaded.neighbors_of(i);
+      ASSERT_TRUE(std::equal(r1.begin(), r1.end(), r2.begin(), r2.end())) << "row " << i;
+    }
+    ASSERT_TRUE(std::ranges::equal(serial.band_entries(), threaded.band_entries()));
+    ASSERT_TRUE(std::ranges::equal(serial.band_owners(), threaded.band_owners()));
+    ASSERT_EQ(threaded.chunks(), threads);
+    for (int k = 0; k < threads; ++k) {
+      const std::size_t end = chunk_edge(n, threads, k + 1);
+      for (std::size_t i = chunk_edge(n, threads, k); i < end; ++i) {
+        const auto row = threaded.neighbors_of(i);
+        const auto later =
+            std::ranges::count_if(row, [&](std::uint32_t e) { return (e >> VerletList::shift_bits) >= end; });
+        ASSERT_EQ(threaded.later_partners(i), static_cast<std::uint32_t>(later)) << "row " << i;
+      }
+    }
+    // Moved on, as between builds of a run.
+    for (std::size_t i = 0; i < n; ++i) {
+      for (System* s : {&a, &b}) s->particles.x[i] += 0.05 * std::sin(static_cast<double>(i));
+    }
   }
 }
+
+INSTANTIATE_TEST_SUITE_P(Threads, ThreadedBuild, ::testing::Values(2, 3));
 
 // The band view names the same pairs as the rows, row by row in their order; each band's
 // rows ascend; and each pair sits in the band of its distance at the build: band b's

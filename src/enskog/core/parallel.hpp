@@ -112,4 +112,55 @@ class SpinBarrier {
   std::vector<Arrivals> arrivals_;
 };
 
+// One thread's share of a team's work over `chunks` chunks (with_team): its chunks, the
+// team's meetings, and whether it leads (does the team's serial parts between meetings).
+class TeamShare {
+ public:
+  TeamShare(int chunks, int team, int me, SpinBarrier* barrier)
+      : chunks_(chunks), team_(team), me_(me), barrier_(barrier) {}
+  // A thread working alone through one chunk.
+  static TeamShare alone() { return {1, 1, 0, nullptr}; }
+  [[nodiscard]] int chunks() const { return chunks_; }
+  [[nodiscard]] bool leads() const { return me_ == 0; }
+  // body(begin, end, k) for each of this thread's chunks k of [0, n).
+  template <class Body>
+  void for_my_chunks(std::size_t n, Body&& body) const {
+    for (int k = me_; k < chunks_; k += team_) body(chunk_edge(n, chunks_, k), chunk_edge(n, chunks_, k + 1), k);
+  }
+  // Waits for the whole team: what any thread wrote before is seen by all after.
+  void meet() const {
+    if (team_ <= 1) return;
+    if (barrier_ != nullptr) {
+      barrier_->wait(me_);
+    } else {
+#pragma omp barrier
+    }
+  }
+
+ private:
+  int chunks_, team_, me_;
+  SpinBarrier* barrier_;
+};
+
+// Runs body(const TeamShare&) on each thread of one parallel region of `chunks` threads
+// (inline on one, without a region), for work of several passes with meetings between:
+// one region in place of a region a pass. The team meets at a SpinBarrier where each
+// thread has a core (a libgomp barrier ends in a futex wake, a system call), else at
+// libgomp's; a team smaller than asked still runs every chunk. omp_get_num_procs is a
+// system call: once a call here.
+template <class Body>
+void with_team(int chunks, Body&& body) {
+  if (chunks <= 1) {
+    body(TeamShare::alone());
+    return;
+  }
+  SpinBarrier barrier(chunks);
+  const bool spin = chunks <= omp_get_num_procs();
+#pragma omp parallel num_threads(chunks)
+  {
+    const auto [team, me] = team_place();
+    body(TeamShare(chunks, team, me, spin && team == chunks ? &barrier : nullptr));
+  }
+}
+
 }  // namespace enskog

@@ -50,5 +50,11 @@ void reorder_particles(Particles& p, const std::vector<std::uint32_t>& order, in
 // one costs its pages' first touch at every call.
 void reorder_particles(Particles& p, const std::vector<std::uint32_t>& order, int threads,
                        std::vector<double>& scratch);
+class TeamShare;
+// The same by every thread of a team (core/parallel.hpp), each gathering and writing back
+// its chunks, with the caller's scratch, sized to the store before the team starts: a
+// double and an id a particle (ids is left holding the old ids). The team meets at its end.
+void reorder_particles(Particles& p, const std::vector<std::uint32_t>& order, const TeamShare& team,
+                       std::vector<double>& scratch, std::vector<std::uint32_t>& ids);
 
 }  // namespace enskog

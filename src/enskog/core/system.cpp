@@ -5,57 +5,50 @@
 #include <cmath>
 #include <numbers>
 
+#include "enskog/core/error.hpp"
 #include "enskog/core/parallel.hpp"
 
 namespace enskog {
 
-void reorder_particles(Particles& p, const std::vector<std::uint32_t>& order, int threads,
-                       std::vector<double>& scratch) {
+void reorder_particles(Particles& p, const std::vector<std::uint32_t>& order, const TeamShare& team,
+                       std::vector<double>& scratch, std::vector<std::uint32_t>& ids) {
   const std::size_t n = order.size();
   const std::array<ParticleArray*, 9> arrays{&p.x, &p.y, &p.z, &p.vx, &p.vy, &p.vz, &p.fx, &p.fy, &p.fz};
-  const int chunks = std::max(threads, 1);
-  scratch.resize(n);
-  std::vector<std::uint32_t> ids(n);
+  if (scratch.size() < n || ids.size() < n) throw Error("reorder_particles: scratch smaller than the store");
   // One array at a time through one array's scratch, written back in place (the arrays
   // keep the page offsets they were given); each thread gathers and writes back the chunk
   // of the new store it drifts next, whose lines then start in its own core's cache.
-  // `meet` is the team's barrier between the passes.
-  const auto reorder = [&](int team, int me, auto&& meet) {
-    for (ParticleArray* array : arrays) {
-      for (int k = me; k < chunks; k += team) {
-        const double* __restrict from = array->data();
-        double* __restrict to = scratch.data();
-        const std::uint32_t* __restrict new_to_old = order.data();
-        const std::size_t end = chunk_edge(n, chunks, k + 1);
-        for (std::size_t i = chunk_edge(n, chunks, k); i < end; ++i) to[i] = from[new_to_old[i]];
-      }
-      meet();
-      for (int k = me; k < chunks; k += team) {
-        const auto begin = static_cast<std::ptrdiff_t>(chunk_edge(n, chunks, k));
-        const auto end = static_cast<std::ptrdiff_t>(chunk_edge(n, chunks, k + 1));
-        std::copy(scratch.begin() + begin, scratch.begin() + end, array->begin() + begin);
-      }
-      meet();
-    }
-    for (int k = me; k < chunks; k += team) {
-      const std::size_t end = chunk_edge(n, chunks, k + 1);
-      for (std::size_t i = chunk_edge(n, chunks, k); i < end; ++i) ids[i] = p.id[order[i]];
-    }
-  };
-  // One thread without an OpenMP region: a region of one still ends each barrier in a
-  // futex wake, a system call (18 of them a list build).
-  if (chunks == 1) {
-    reorder(1, 0, [] {});
-  } else {
-#pragma omp parallel num_threads(chunks)
-    {
-      const auto [team, me] = team_place();
-      reorder(team, me, [] {
-#pragma omp barrier
-      });
-    }
+  for (ParticleArray* array : arrays) {
+    team.for_my_chunks(n, [&](std::size_t begin, std::size_t end, int /*k*/) {
+      const double* __restrict from = array->data();
+      double* __restrict to = scratch.data();
+      const std::uint32_t* __restrict new_to_old = order.data();
+      for (std::size_t i = begin; i < end; ++i) to[i] = from[new_to_old[i]];
+    });
+    team.meet();
+    team.for_my_chunks(n, [&](std::size_t begin, std::size_t end, int /*k*/) {
+      std::copy(scratch.begin() + static_cast<std::ptrdiff_t>(begin),
+                scratch.begin() + static_cast<std::ptrdiff_t>(end),
+                array->begin() + static_cast<std::ptrdiff_t>(begin));
+    });
+    team.meet();
   }
-  p.id.swap(ids);
+  team.for_my_chunks(n, [&](std::size_t begin, std::size_t end, int /*k*/) {
+    for (std::size_t i = begin; i < end; ++i) ids[i] = p.id[order[i]];
+  });
+  team.meet();
+  if (team.leads()) {
+    ids.resize(n);
+    p.id.swap(ids);
+  }
+  team.meet();
+}
+
+void reorder_particles(Particles& p, const std::vector<std::uint32_t>& order, int threads,
+                       std::vector<double>& scratch) {
+  scratch.resize(order.size());
+  std::vector<std::uint32_t> ids(order.size());
+  with_team(std::max(threads, 1), [&](const TeamShare& team) { reorder_particles(p, order, team, scratch, ids); });
 }
 
 void reorder_particles(Particles& p, const std::vector<std::uint32_t>& order, int threads) {

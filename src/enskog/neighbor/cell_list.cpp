@@ -10,28 +10,74 @@
 namespace enskog {
 
 CellList::CellList(const System& system, double min_cell_size) {
-  const double length = system.box.length();
-  if (!usable(length, min_cell_size)) throw Error("cell list: box too small for its cell size");
-  cells_per_side_ = static_cast<int>(length / min_cell_size);
-  const auto nc = static_cast<std::size_t>(cells_per_side_);
-  inv_cell_ = static_cast<double>(cells_per_side_) / length;
+  prepare(system.box.length(), min_cell_size, system.size(), 1);
+  sort(system, TeamShare::alone());
+}
+
+void CellList::prepare(double box_length, double min_cell_size, std::size_t n, int chunks) {
+  if (!usable(box_length, min_cell_size)) throw Error("cell list: box too small for its cell size");
+  cells_per_side_ = static_cast<int>(box_length / min_cell_size);
+  inv_cell_ = static_cast<double>(cells_per_side_) / box_length;
+  const std::size_t cells = std::size_t{1} * static_cast<std::size_t>(cells_per_side_) *
+                            static_cast<std::size_t>(cells_per_side_) * static_cast<std::size_t>(cells_per_side_);
+  cell_start_.assign(cells + 1, 0);
+  cell_.resize(n);
+  order_.resize(n);
+  chunk_place_.assign(static_cast<std::size_t>(std::max(chunks, 1)) * cells, 0);
+  cell_chunk_totals_.assign(static_cast<std::size_t>(std::max(chunks, 1)), 0);
+}
+
+void CellList::sort(const System& system, const TeamShare& team) {
   const auto& p = system.particles;
   const std::size_t n = p.size();
-  const auto cell_of = [&](std::size_t i) {
-    const auto c = [&](double x) { return static_cast<std::size_t>(cell_coordinate(x)); };
-    return c(p.x[i]) + nc * (c(p.y[i]) + nc * c(p.z[i]));
+  const auto nc = static_cast<std::size_t>(cells_per_side_);
+  const std::size_t cells = cell_start_.size() - 1;
+  const auto chunks = static_cast<std::size_t>(team.chunks());
+  if (n != order_.size() || chunk_place_.size() != chunks * cells) throw Error("cell list: sorted as it was not made");
+  const auto c = [&](double x) { return static_cast<std::size_t>(cell_coordinate(x)); };
+  // Each chunk counts its particles per cell, ...
+  team.for_my_chunks(n, [&](std::size_t begin, std::size_t end, int k) {
+    std::uint32_t* count = chunk_place_.data() + static_cast<std::size_t>(k) * cells;
+    for (std::size_t i = begin; i < end; ++i) {
+      cell_[i] = static_cast<std::uint32_t>(c(p.x[i]) + nc * (c(p.y[i]) + nc * c(p.z[i])));
+      ++count[cell_[i]];
+    }
+  });
+  team.meet();
+  // ... the cells' starts follow, each chunk of cells summing its own (from the total of
+  // the chunks of cells before it), and chunk k's first place in a cell after the
+  // particles of chunks 0 .. k - 1 there ...
+  const auto cell_total = [&](std::size_t cell) {
+    std::uint32_t total = 0;
+    for (std::size_t k = 0; k < chunks; ++k) total += chunk_place_[k * cells + cell];
+    return total;
   };
-  // Counting sort of particles by cell.
-  std::vector<std::uint32_t> cell(n);
-  cell_start_.assign(nc * nc * nc + 1, 0);
-  for (std::size_t i = 0; i < n; ++i) {
-    cell[i] = static_cast<std::uint32_t>(cell_of(i));
-    ++cell_start_[cell[i] + 1];
-  }
-  for (std::size_t c = 0; c < nc * nc * nc; ++c) cell_start_[c + 1] += cell_start_[c];
-  std::vector<std::uint32_t> fill(cell_start_.begin(), cell_start_.end() - 1);
-  order_.resize(n);
-  for (std::size_t i = 0; i < n; ++i) order_[fill[cell[i]]++] = static_cast<std::uint32_t>(i);
+  team.for_my_chunks(cells, [&](std::size_t begin, std::size_t end, int k) {
+    std::uint32_t total = 0;
+    for (std::size_t cell = begin; cell < end; ++cell) total += cell_total(cell);
+    cell_chunk_totals_[static_cast<std::size_t>(k)] = total;
+  });
+  team.meet();
+  team.for_my_chunks(cells, [&](std::size_t begin, std::size_t end, int k) {
+    std::uint32_t at = 0;
+    for (int before = 0; before < k; ++before) at += cell_chunk_totals_[static_cast<std::size_t>(before)];
+    for (std::size_t cell = begin; cell < end; ++cell) {
+      cell_start_[cell] = at;
+      for (std::size_t chunk = 0; chunk < chunks; ++chunk) {
+        const std::uint32_t count = chunk_place_[chunk * cells + cell];
+        chunk_place_[chunk * cells + cell] = at;
+        at += count;
+      }
+    }
+    if (k + 1 == team.chunks()) cell_start_[cells] = at;
+  });
+  team.meet();
+  // ... and each chunk places its particles, in order.
+  team.for_my_chunks(n, [&](std::size_t begin, std::size_t end, int k) {
+    std::uint32_t* place = chunk_place_.data() + static_cast<std::size_t>(k) * cells;
+    for (std::size_t i = begin; i < end; ++i) order_[place[cell_[i]]++] = static_cast<std::uint32_t>(i);
+  });
+  team.meet();
 }
 
 void CellList::for_each_pair(const System& system, double cutoff, const PairVisitor& visit) const {

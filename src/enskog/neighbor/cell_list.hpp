@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "enskog/core/parallel.hpp"
 #include "enskog/core/system.hpp"
 #include "enskog/neighbor/pair_visitor.hpp"
 
@@ -16,7 +17,19 @@ namespace enskog {
 
 class CellList {
  public:
+  // Binned on this thread.
   CellList(const System& system, double min_cell_size);
+  // No grid yet: prepare makes one.
+  CellList() = default;
+  // The grid of a box, for n particles to be binned by a team over `chunks` chunks: each
+  // of its threads then calls sort. A list prepared again keeps its memory (a fresh one
+  // pays its pages' first touch).
+  void prepare(double box_length, double min_cell_size, std::size_t n, int chunks);
+  // The counting sort of the particles by cell, stable: every thread of `team` calls it,
+  // which makes the same order whatever the team (each chunk counts its particles per
+  // cell, and places them after those of the earlier chunks in the cell). The team meets
+  // at its end.
+  void sort(const System& system, const TeamShare& team);
 
   [[nodiscard]] static bool usable(double box_length, double min_cell_size) {
     return static_cast<int>(box_length / min_cell_size) >= 3;
@@ -69,6 +82,11 @@ class CellList {
   double inv_cell_ = 0.0;
   std::vector<std::uint32_t> order_;
   std::vector<std::uint32_t> cell_start_;
+  // Scratch of sort: each particle's cell; chunk k's count of cell c, then where its
+  // particles of c go, at k * cells + c; each chunk of cells' total.
+  std::vector<std::uint32_t> cell_;
+  std::vector<std::uint32_t> chunk_place_;
+  std::vector<std::uint32_t> cell_chunk_totals_;
 };
 
 // Visits each pair closer than cutoff once, by cell list where the box allows it,

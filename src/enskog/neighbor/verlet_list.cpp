@@ -25,33 +25,58 @@ void VerletList::build(System& system) {
     throw Error("Verlet list: cutoff + skin = " + std::to_string(list_range) + " exceeds half the box length " +
                 std::to_string(0.5 * system.box.length()));
   }
-  for_each_chunk(n, threads_,
-                 [&](std::size_t begin, std::size_t end, int /*k*/) { wrap_positions(p, system.box, begin, end); });
-  system.box.fold_shear_offset();
-  offset_at_build_ = system.box.shear_offset();
   const bool cells_usable = CellList::usable(system.box.length(), list_range);
-  if (system.box.sheared() && !(sort_by_cell_ && cells_usable)) {
+  const bool from_cells = sort_by_cell_ && cells_usable;
+  if (system.box.sheared() && !from_cells) {
     throw Error("Verlet list: Lees-Edwards shear needs the cell-sorted list, in a box at least three list ranges (" +
                 std::to_string(list_range) + ") across");
   }
-  if (sort_by_cell_ && cells_usable) {
-    const CellList cells(system, list_range);
-    reorder_particles(p, cells.order(), threads_, reorder_scratch_);
-    build_rows_from_cells(system, cells, list_range);
-  } else {
-    build_rows_from_pairs(system, list_range);
-  }
+  // Sized here, before the team: its threads only write into them.
   x0_.resize(n);
   y0_.resize(n);
   z0_.resize(n);
-  for_each_chunk(n, threads_, [&](std::size_t begin, std::size_t end, int /*k*/) {
-    const auto first = static_cast<std::ptrdiff_t>(begin);
-    const auto last = static_cast<std::ptrdiff_t>(end);
-    std::copy(p.x.begin() + first, p.x.begin() + last, x0_.begin() + first);
-    std::copy(p.y.begin() + first, p.y.begin() + last, y0_.begin() + first);
-    std::copy(p.z.begin() + first, p.z.begin() + last, z0_.begin() + first);
+  offsets_.assign(n + 1, 0);
+  prepare_bands(n);
+  // A wrap moves particles across the sliding boundary by the offset before it is folded.
+  const Box unfolded = system.box;
+  system.box.fold_shear_offset();
+  offset_at_build_ = system.box.shear_offset();
+  const auto keep_positions = [&](std::size_t begin, std::size_t end, int /*k*/) {
+    std::copy(p.x.begin() + static_cast<std::ptrdiff_t>(begin), p.x.begin() + static_cast<std::ptrdiff_t>(end),
+              x0_.begin() + static_cast<std::ptrdiff_t>(begin));
+    std::copy(p.y.begin() + static_cast<std::ptrdiff_t>(begin), p.y.begin() + static_cast<std::ptrdiff_t>(end),
+              y0_.begin() + static_cast<std::ptrdiff_t>(begin));
+    std::copy(p.z.begin() + static_cast<std::ptrdiff_t>(begin), p.z.begin() + static_cast<std::ptrdiff_t>(end),
+              z0_.begin() + static_cast<std::ptrdiff_t>(begin));
+  };
+  if (!from_cells) {
+    for_each_chunk(n, threads_, [&](std::size_t begin, std::size_t end, int /*k*/) {
+      wrap_positions(p, unfolded, begin, end);
+      keep_positions(begin, end, 0);
+    });
+    build_rows_from_pairs(system, list_range);
+    with_team(threads_, [&](const TeamShare& team) { fill_bands(system.box.length(), team); });
+    ++builds_;
+    return;
+  }
+  // One team from the wrap to the bands, its threads meeting between the passes.
+  cells_.prepare(system.box.length(), list_range, n, threads_);
+  const CellList& cells = cells_;
+  reorder_scratch_.resize(n);
+  reorder_ids_.resize(n);
+  rows_.resize(static_cast<std::size_t>(threads_));
+  row_sizes_.assign(static_cast<std::size_t>(threads_), 0);
+  with_team(threads_, [&](const TeamShare& team) {
+    // The cells' counts read only the chunk's own wrapped positions: no meeting between.
+    team.for_my_chunks(n,
+                       [&](std::size_t begin, std::size_t end, int /*k*/) { wrap_positions(p, unfolded, begin, end); });
+    cells_.sort(system, team);
+    reorder_particles(p, cells.order(), team, reorder_scratch_, reorder_ids_);
+    build_rows_from_cells(system, cells, list_range, team);
+    team.for_my_chunks(n, keep_positions);
+    team.meet();
+    fill_bands(system.box.length(), team);
   });
-  fill_bands(system.box.length());
   ++builds_;
 }
 
@@ -76,7 +101,8 @@ std::size_t append_in_range(std::uint32_t* __restrict out, std::size_t w, const 
 
 }  // namespace
 
-void VerletList::build_rows_from_cells(const System& system, const CellList& cells, double list_range) {
+void VerletList::build_rows_from_cells(const System& system, const CellList& cells, double list_range,
+                                       const TeamShare& team) {
   // After the reorder, cell c holds the particles cell_start[c] .. cell_start[c+1] - 1.
   const auto& p = system.particles;
   const std::size_t n = p.size();
@@ -88,17 +114,13 @@ void VerletList::build_rows_from_cells(const System& system, const CellList& cel
   const double* x = p.x.data();
   const double* y = p.y.data();
   const double* z = p.z.data();
-  offsets_.assign(n + 1, 0);
-  rows_.resize(static_cast<std::size_t>(threads_));
-  std::vector<std::size_t> row_sizes(static_cast<std::size_t>(threads_), 0);
-  for_each_chunk(n, threads_, [&](std::size_t begin, std::size_t end, int k) {
+  team.for_my_chunks(n, [&](std::size_t begin, std::size_t end, int k) {
     auto& out = rows_[static_cast<std::size_t>(k)];
     std::size_t w = 0;
     for (std::size_t i = begin; i < end; ++i) {
       const int cx = cells.cell_coordinate(x[i]);
       const int cy = cells.cell_coordinate(y[i]);
       const int cz = cells.cell_coordinate(z[i]);
-      const std::size_t row_start = w;
       const auto after_i = static_cast<std::uint32_t>(i) + 1;
       // The scan order, which is the order of each row (and of the pair loop's force
       // additions): the 27 cells by z, y, x offset, each cell's particles ascending.
@@ -148,15 +170,26 @@ void VerletList::build_rows_from_cells(const System& system, const CellList& cel
           }
         }
       }
-      offsets_[i + 1] = static_cast<std::uint32_t>(w - row_start);
+      offsets_[i + 1] = static_cast<std::uint32_t>(w);  // the chunk's own rows' end, for now
     }
-    row_sizes[static_cast<std::size_t>(k)] = w;
+    row_sizes_[static_cast<std::size_t>(k)] = w;
   });
-  for (std::size_t i = 0; i < n; ++i) offsets_[i + 1] += offsets_[i];
-  entries_.resize(offsets_[n]);
-  for_each_chunk(n, threads_, [&](std::size_t begin, std::size_t /*end*/, int k) {
+  team.meet();
+  if (team.leads()) {
+    std::size_t total = 0;
+    for (const std::size_t size : row_sizes_) total += size;
+    entries_.resize(total);
+  }
+  team.meet();
+  // Each chunk's rows follow those of the chunks before it.
+  team.for_my_chunks(n, [&](std::size_t begin, std::size_t end, int k) {
+    std::size_t first = 0;
+    for (int before = 0; before < k; ++before) first += row_sizes_[static_cast<std::size_t>(before)];
+    const auto base = static_cast<std::uint32_t>(first);
+    for (std::size_t i = begin; i < end; ++i) offsets_[i + 1] += base;
     const auto& out = rows_[static_cast<std::size_t>(k)];
-    std::copy_n(out.begin(), row_sizes[static_cast<std::size_t>(k)], entries_.begin() + offsets_[begin]);
+    std::copy_n(out.begin(), row_sizes_[static_cast<std::size_t>(k)],
+                entries_.begin() + static_cast<std::ptrdiff_t>(first));
   });
 }
 
@@ -184,9 +217,15 @@ void VerletList::build_rows_from_pairs(const System& system, double list_range) 
   for (std::size_t i = 0; i < n; ++i) std::sort(entries_.begin() + offsets_[i], entries_.begin() + offsets_[i + 1]);
 }
 
-void VerletList::fill_bands(double box_length) {
+void VerletList::prepare_bands(std::size_t n) {
+  band_offsets_.resize(bands * (n + 1));  // each chunk clears its rows' counts
+  later_partners_.resize(n);
+  band_chunk_totals_.assign(static_cast<std::size_t>(threads_), {});
+  band_chunk_first_.assign(static_cast<std::size_t>(threads_), {});
+}
+
+void VerletList::fill_bands(double box_length, const TeamShare& team) {
   static std::atomic<std::uint64_t> generations{0};
-  generation_ = ++generations;
   const std::size_t n = size();
   const std::size_t stride = n + 1;
   // The pairs' distances at the build, from the positions and offset of the build.
@@ -196,17 +235,22 @@ void VerletList::fill_bands(double box_length) {
   // Band b >= 1 starts at (cutoff + b w)^2: squared distances need no square root.
   std::array<double, bands> lower2{};
   for (std::size_t b = 0; b < bands; ++b) lower2[b] = std::pow(cutoff_ + static_cast<double>(b) * band_width(), 2);
-  band_.resize(entries_.size());
-  band_offsets_.resize(bands * stride);  // each chunk clears its rows' counts below
-  std::vector<std::array<std::uint32_t, bands>> chunk_totals(static_cast<std::size_t>(threads_));
+  if (team.leads()) {
+    generation_ = ++generations;
+    band_.resize(entries_.size());
+    band_entries_.resize(entries_.size());
+    band_owners_.resize(entries_.size());
+  }
+  team.meet();
   // Rows are independent: each thread places its rows' pairs in their bands and counts
-  // them, ...
-  for_each_chunk(n, threads_, [&](std::size_t begin, std::size_t end, int c) {
+  // them (and the partners past its chunk, for the pair loop's blocks), ...
+  team.for_my_chunks(n, [&](std::size_t begin, std::size_t end, int c) {
     std::array<std::uint32_t, bands> totals{};  // local: the chunks' totals share a cache line
     for (std::size_t b = 0; b < bands; ++b) {
       std::fill_n(band_offsets_.begin() + static_cast<std::ptrdiff_t>(b * stride + begin + 1), end - begin, 0U);
     }
     for (std::size_t i = begin; i < end; ++i) {
+      std::uint32_t later = 0;
       for (std::uint32_t k = offsets_[i]; k < offsets_[i + 1]; ++k) {
         const std::uint32_t j = entries_[k] >> shift_bits;
         const Vec3& s = shifts[entries_[k] & shift_mask];
@@ -221,23 +265,28 @@ void VerletList::fill_bands(double box_length) {
         band_[k] = static_cast<std::uint8_t>(b);
         ++band_offsets_[b * stride + i + 1];
         ++totals[b];
+        later += static_cast<std::uint32_t>(j >= end);
       }
+      later_partners_[i] = later;
     }
-    chunk_totals[static_cast<std::size_t>(c)] = totals;
+    band_chunk_totals_[static_cast<std::size_t>(c)] = totals;
   });
+  team.meet();
   // ... the counts become starts, band b's rows after all of band b - 1 (each chunk's
   // first start from the totals of the chunks and bands before it) ...
-  std::vector<std::array<std::uint32_t, bands>> chunk_first(chunk_totals.size());
-  std::uint32_t total = 0;
-  for (std::size_t b = 0; b < bands; ++b) {
-    for (std::size_t c = 0; c < chunk_totals.size(); ++c) {
-      chunk_first[c][b] = total;
-      total += chunk_totals[c][b];
+  if (team.leads()) {
+    std::uint32_t total = 0;
+    for (std::size_t b = 0; b < bands; ++b) {
+      for (std::size_t c = 0; c < band_chunk_totals_.size(); ++c) {
+        band_chunk_first_[c][b] = total;
+        total += band_chunk_totals_[c][b];
+      }
     }
   }
-  for_each_chunk(n, threads_, [&](std::size_t begin, std::size_t end, int c) {
+  team.meet();
+  team.for_my_chunks(n, [&](std::size_t begin, std::size_t end, int c) {
     for (std::size_t b = 0; b < bands; ++b) {
-      std::uint32_t at = chunk_first[static_cast<std::size_t>(c)][b];
+      std::uint32_t at = band_chunk_first_[static_cast<std::size_t>(c)][b];
       if (c == 0) band_offsets_[b * stride] = at;
       for (std::size_t i = begin; i < end; ++i) {
         at += band_offsets_[b * stride + i + 1];
@@ -245,10 +294,9 @@ void VerletList::fill_bands(double box_length) {
       }
     }
   });
+  team.meet();
   // ... and each thread copies its rows' pairs to their places.
-  band_entries_.resize(entries_.size());
-  band_owners_.resize(entries_.size());
-  for_each_chunk(n, threads_, [&](std::size_t begin, std::size_t end, int /*k*/) {
+  team.for_my_chunks(n, [&](std::size_t begin, std::size_t end, int /*k*/) {
     std::array<std::uint32_t, bands> fill{};
     for (std::size_t i = begin; i < end; ++i) {
       for (std::size_t b = 0; b < bands; ++b) fill[b] = band_offsets_[b * stride + i];
@@ -259,6 +307,7 @@ void VerletList::fill_bands(double box_length) {
       }
     }
   });
+  team.meet();
 }
 
 std::size_t VerletList::bands_in_reach(double max_displacement, const Box& box) const {
@@ -313,7 +362,8 @@ void VerletList::restore_state(CheckpointReader& in, std::size_t particles, cons
   in.get_sized(y0_, particles, "the neighbour list reference positions");
   in.get_sized(z0_, particles, "the neighbour list reference positions");
   in.get(offset_at_build_);
-  fill_bands(box.length());
+  prepare_bands(particles);
+  with_team(threads_, [&](const TeamShare& team) { fill_bands(box.length(), team); });
 }
 
 }  // namespace enskog

@@ -15,6 +15,7 @@
 // pairs mostly sit within its longer range.
 #pragma once
 
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <span>
@@ -67,6 +68,10 @@ class VerletList {
   [[nodiscard]] std::size_t size() const { return offsets_.empty() ? 0 : offsets_.size() - 1; }
   [[nodiscard]] std::size_t pair_count() const { return entries_.size(); }
   [[nodiscard]] std::size_t builds() const { return builds_; }
+  // The rows were built in `chunks()` equal chunks of [0, size()) (chunk_edge): row i's
+  // partners in later chunks, whose forces a pair loop split the same way defers.
+  [[nodiscard]] int chunks() const { return threads_; }
+  [[nodiscard]] std::uint32_t later_partners(std::size_t i) const { return later_partners_[i]; }
   // Changes whenever the rows do (a build or a restore), and differs between lists: what
   // a caller derived from the rows is current while the generation is the same.
   [[nodiscard]] std::uint64_t generation() const { return generation_; }
@@ -82,12 +87,15 @@ class VerletList {
   // Rows straight from the cells of a store in cell order: each particle scans the 27
   // cells around its own (nine runs of three cells adjacent in the store, where x does not
   // wrap) and keeps j > i. Rows are independent, so threads build them.
-  void build_rows_from_cells(const System& system, const CellList& cells, double list_range);
+  void build_rows_from_cells(const System& system, const CellList& cells, double list_range, const TeamShare& team);
   // Rows from any pair search (small boxes, unsorted stores).
   void build_rows_from_pairs(const System& system, double list_range);
   // The band view from the rows and the positions at the build (derived, so checkpoints
-  // do not hold it).
-  void fill_bands(double box_length);
+  // do not hold it), and each row's partners past its chunk, by every thread of the team
+  // (prepare_bands first, before the team starts, for n particles). The team meets at its
+  // end.
+  void prepare_bands(std::size_t n);
+  void fill_bands(double box_length, const TeamShare& team);
   [[nodiscard]] double band_width() const { return skin_ / static_cast<double>(bands); }
 
   double cutoff_;
@@ -99,12 +107,17 @@ class VerletList {
   std::vector<std::uint32_t> offsets_;
   std::vector<std::uint32_t> entries_;  // (j << shift_bits) | shift_code
   std::vector<std::uint32_t> band_entries_, band_owners_;
-  std::vector<std::uint32_t> band_offsets_;       // bands blocks of size() + 1
-  std::vector<std::uint8_t> band_;                // scratch of fill_bands: each entry's band
+  std::vector<std::uint32_t> band_offsets_;    // bands blocks of size() + 1
+  std::vector<std::uint8_t> band_;             // scratch of fill_bands: each entry's band
+  std::vector<std::uint32_t> later_partners_;  // each row's partners in later chunks
+  std::vector<std::array<std::uint32_t, bands>> band_chunk_totals_, band_chunk_first_;  // scratch of fill_bands
   std::vector<std::vector<std::uint32_t>> rows_;  // scratch of build_rows_from_cells: each thread's rows
+  std::vector<std::size_t> row_sizes_;            // and their lengths
+  CellList cells_;                                // the build's, kept for its memory
   std::vector<double> reorder_scratch_;           // scratch of the store's reorder
-  ParticleArray x0_, y0_, z0_;                    // positions at the last build
-  double offset_at_build_ = 0.0;                  // the (folded) shear offset at the last build
+  std::vector<std::uint32_t> reorder_ids_;
+  ParticleArray x0_, y0_, z0_;    // positions at the last build
+  double offset_at_build_ = 0.0;  // the (folded) shear offset at the last build
 };
 
 }  // namespace enskog

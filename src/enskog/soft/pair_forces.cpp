@@ -193,19 +193,25 @@ void PairForces::cut_blocks() {
     equal_cuts();
     return;
   }
-  // Each row's work, its pairs in later equal blocks weighted, counted by the threads
-  // over their equal blocks (at N = 32 000 on two threads 136-160 us a list, against 262
-  // counted serially), and the cuts where the running sum passes each thread's share. The
-  // works are whole numbers, so the blocks' totals add up exactly.
+  // Each row's work, its pairs in later equal blocks weighted, and the cuts where the
+  // running sum passes each thread's share. The later pairs are the list's own count where
+  // it was built in the same chunks (a pass over the list at each build, 136-160 us at
+  // N = 32 000 on two threads, saved), else counted here. The works are whole numbers, so
+  // the blocks' totals add up exactly.
   std::vector<double>& work = row_work_;
   work.resize(n);
   std::vector<double> block_work(static_cast<std::size_t>(threads_), 0.0);
+  const bool counted = list.chunks() == threads_;
   for_each_chunk(n, threads_, [&](std::size_t begin, std::size_t end, int k) {
     double block_total = 0.0;
     for (std::size_t i = begin; i < end; ++i) {
       const auto row = list.neighbors_of(i);
       std::size_t later = 0;
-      for (const std::uint32_t e : row) later += (e >> VerletList::shift_bits) >= end ? 1U : 0U;
+      if (counted) {
+        later = list.later_partners(i);
+      } else {
+        for (const std::uint32_t e : row) later += (e >> VerletList::shift_bits) >= end ? 1U : 0U;
+      }
       work[i] = static_cast<double>(row.size()) + (cross_pair_weight - 1.0) * static_cast<double>(later);
       block_total += work[i];
     }
