@@ -86,21 +86,37 @@ INSTANTIATE_TEST_SUITE_P(States, SearchAgreement,
                                            std::make_tuple(0.45, true), std::make_tuple(0.6, true)));
 
 // A build by a team (two threads, each with a core here or not; three, more than this
-// machine may have, meet at libgomp's barrier) sorts the store as one thread does and
-// makes the same rows and bands, and counts each row's partners past its chunk.
-class ThreadedBuild : public ::testing::TestWithParam<int> {};
+// machine may have, meet at libgomp's barrier; or a team of one for all the chunks, as
+// inside another parallel region) sorts the store as one thread does and makes the same
+// rows and bands, and counts each row's partners past its chunk.
+class ThreadedBuild : public ::testing::TestWithParam<std::tuple<int, bool>> {};
 
 TEST_P(ThreadedBuild, EqualsSerialBuild) {
-  const int threads = GetParam();
+  const auto [threads, nested] = GetParam();
   System a = make_positions("random", 2048, 0.5, 2.0, 13);
+  assign_maxwell_velocities(a, 1.0, 13);
   System b = a;
   VerletList serial(2.0, 0.2, true, 1);
   VerletList threaded(2.0, 0.2, true, threads);
   for (int build = 0; build < 2; ++build) {  // the second from a store already in cell order
     serial.build(a);
-    threaded.build(b);
+    if (nested) {
+      // Nested regions are off by default: inside a region of two (an active one), the
+      // build's region gets a team of one.
+#pragma omp parallel num_threads(2)
+      {
+#pragma omp single
+        threaded.build(b);
+      }
+    } else {
+      threaded.build(b);
+    }
     ASSERT_EQ(a.particles.id, b.particles.id);
-    ASSERT_EQ(a.particles.x, b.particles.x);
+    for (const auto array : {&Particles::x, &Particles::y, &Particles::z, &Particles::vx, &Particles::vy,
+                             &Particles::vz, &Particles::fx, &Particles::fy, &Particles::fz}) {
+      ASSERT_EQ(a.particles.*array, b.particles.*array);
+    }
+    ASSERT_TRUE(std::ranges::equal(serial.reference_x(), threaded.reference_x()));
     ASSERT_EQ(serial.pair_count(), threaded.pair_count());
     const std::size_t n = a.size();
     for (std::size_t i = 0; i < n; ++i) {
@@ -127,7 +143,9 @@ TEST_P(ThreadedBuild, EqualsSerialBuild) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Threads, ThreadedBuild, ::testing::Values(2, 3));
+INSTANTIATE_TEST_SUITE_P(Threads, ThreadedBuild,
+                         ::testing::Values(std::make_tuple(2, false), std::make_tuple(3, false),
+                                           std::make_tuple(2, true)));
 
 // The band view names the same pairs as the rows, row by row in their order; each band's
 // rows ascend; and each pair sits in the band of its distance at the build: band b's

@@ -23,7 +23,7 @@ void CellList::prepare(double box_length, double min_cell_size, std::size_t n, i
   cell_start_.assign(cells + 1, 0);
   cell_.resize(n);
   order_.resize(n);
-  chunk_place_.assign(static_cast<std::size_t>(std::max(chunks, 1)) * cells, 0);
+  chunk_place_.resize(static_cast<std::size_t>(std::max(chunks, 1)) * cells);  // each chunk clears its own
   cell_chunk_totals_.assign(static_cast<std::size_t>(std::max(chunks, 1)), 0);
 }
 
@@ -38,6 +38,7 @@ void CellList::sort(const System& system, const TeamShare& team) {
   // Each chunk counts its particles per cell, ...
   team.for_my_chunks(n, [&](std::size_t begin, std::size_t end, int k) {
     std::uint32_t* count = chunk_place_.data() + static_cast<std::size_t>(k) * cells;
+    std::fill_n(count, cells, 0U);
     for (std::size_t i = begin; i < end; ++i) {
       cell_[i] = static_cast<std::uint32_t>(c(p.x[i]) + nc * (c(p.y[i]) + nc * c(p.z[i])));
       ++count[cell_[i]];

@@ -356,7 +356,8 @@ void VerletList::restore_state(CheckpointReader& in, std::size_t particles, cons
     if (offsets_[i] > offsets_[i + 1]) in.fail("inconsistent neighbour list");
   }
   for (const std::uint32_t e : entries_) {
-    if ((e >> shift_bits) >= particles) in.fail("neighbour list entry out of range");
+    // 27 shift codes: the shift table has no more.
+    if ((e >> shift_bits) >= particles || (e & shift_mask) > 26) in.fail("neighbour list entry out of range");
   }
   in.get_sized(x0_, particles, "the neighbour list reference positions");
   in.get_sized(y0_, particles, "the neighbour list reference positions");

@@ -32,7 +32,8 @@ class VerletList {
   static constexpr std::uint32_t shift_bits = 5;
   static constexpr std::uint32_t shift_mask = (1U << shift_bits) - 1;
 
-  // threads: for the build (rows are built in parallel when the store is sorted by cell).
+  // threads: for the build (one team from the wrap to the bands when the store is sorted
+  // by cell; the bands, and the wrap, by a team in the other builds and a restore).
   VerletList(double cutoff, double skin, bool sort_by_cell = true, int threads = 1);
 
   // Wraps positions, optionally reorders the store by cell, and rebuilds the list.
@@ -68,8 +69,8 @@ class VerletList {
   [[nodiscard]] std::size_t size() const { return offsets_.empty() ? 0 : offsets_.size() - 1; }
   [[nodiscard]] std::size_t pair_count() const { return entries_.size(); }
   [[nodiscard]] std::size_t builds() const { return builds_; }
-  // The rows were built in `chunks()` equal chunks of [0, size()) (chunk_edge): row i's
-  // partners in later chunks, whose forces a pair loop split the same way defers.
+  // Row i's partners past its chunk of `chunks()` equal chunks of [0, size())
+  // (chunk_edge): those whose forces a pair loop split the same way defers.
   [[nodiscard]] int chunks() const { return threads_; }
   [[nodiscard]] std::uint32_t later_partners(std::size_t i) const { return later_partners_[i]; }
   // Changes whenever the rows do (a build or a restore), and differs between lists: what
