@@ -3,7 +3,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <set>
+#include <string>
 #include <tuple>
 #include <vector>
 
@@ -208,6 +210,35 @@ TEST(VerletList, BandViewMatchesRows) {
     restored.restore_state(in, s.size(), s.box);
     ASSERT_EQ(restored.pair_count(), list.pair_count());
     expect_band_view_matches_rows(restored, s);
+  }
+}
+
+// A restored entry's shift code indexes the 27-entry shift table: one past it (a
+// checkpoint changed with its checksum made anew) is refused, not read.
+TEST(VerletList, RestoreRejectsAShiftCodePastTheTable) {
+  System s = make_positions("random", 500, 0.45, 2.0, 17);
+  VerletList list(2.0, 0.2);
+  list.build(s);
+  enskog::CheckpointWriter out;
+  list.save_state(out);
+  std::string bytes(out.payload());
+  // The tag (its length and 11 letters), the build count, the offsets (a count and n + 1
+  // of them), the entries' count: then the first entry.
+  const std::size_t first_entry = 8 + 11 + 8 + 8 + 4 * (s.size() + 1) + 8;
+  std::uint32_t entry = 0;
+  std::memcpy(&entry, bytes.data() + first_entry, sizeof entry);
+  ASSERT_FALSE(list.neighbors_of(0).empty());
+  ASSERT_EQ(entry, list.neighbors_of(0)[0]);  // the place above is the first entry
+  for (const std::uint32_t code : {26U, 27U}) {
+    const std::uint32_t changed = (entry & ~VerletList::shift_mask) | code;
+    std::memcpy(bytes.data() + first_entry, &changed, sizeof changed);
+    enskog::CheckpointReader in(bytes, "test");
+    VerletList restored(2.0, 0.2);
+    if (code == 26U) {
+      EXPECT_NO_THROW(restored.restore_state(in, s.size(), s.box));
+    } else {
+      EXPECT_THROW(restored.restore_state(in, s.size(), s.box), enskog::Error);
+    }
   }
 }
 
