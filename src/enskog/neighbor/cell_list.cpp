@@ -18,8 +18,8 @@ void CellList::prepare(double box_length, double min_cell_size, std::size_t n, i
   if (!usable(box_length, min_cell_size)) throw Error("cell list: box too small for its cell size");
   cells_per_side_ = static_cast<int>(box_length / min_cell_size);
   inv_cell_ = static_cast<double>(cells_per_side_) / box_length;
-  const std::size_t cells = std::size_t{1} * static_cast<std::size_t>(cells_per_side_) *
-                            static_cast<std::size_t>(cells_per_side_) * static_cast<std::size_t>(cells_per_side_);
+  const auto nc = static_cast<std::size_t>(cells_per_side_);
+  const std::size_t cells = nc * nc * nc;
   cell_start_.assign(cells + 1, 0);
   cell_.resize(n);
   order_.resize(n);

@@ -61,7 +61,6 @@ void VerletList::build(System& system) {
   }
   // One team from the wrap to the bands, its threads meeting between the passes.
   cells_.prepare(system.box.length(), list_range, n, threads_);
-  const CellList& cells = cells_;
   reorder_scratch_.resize(n);
   reorder_ids_.resize(n);
   rows_.resize(static_cast<std::size_t>(threads_));
@@ -71,8 +70,8 @@ void VerletList::build(System& system) {
     team.for_my_chunks(n,
                        [&](std::size_t begin, std::size_t end, int /*k*/) { wrap_positions(p, unfolded, begin, end); });
     cells_.sort(system, team);
-    reorder_particles(p, cells.order(), team, reorder_scratch_, reorder_ids_);
-    build_rows_from_cells(system, cells, list_range, team);
+    reorder_particles(p, cells_.order(), team, reorder_scratch_, reorder_ids_);
+    build_rows_from_cells(system, cells_, list_range, team);
     team.for_my_chunks(n, keep_positions);
     team.meet();
     fill_bands(system.box.length(), team);

@@ -195,9 +195,9 @@ void PairForces::cut_blocks() {
   }
   // Each row's work, its pairs in later equal blocks weighted, and the cuts where the
   // running sum passes each thread's share. The later pairs are the list's own count where
-  // it was built in the same chunks (a pass over the list at each build, 136-160 us at
-  // N = 32 000 on two threads, saved), else counted here. The works are whole numbers, so
-  // the blocks' totals add up exactly.
+  // it was built in the same chunks, else counted here by a pass over the list (which took
+  // 136-160 us at N = 32 000 on two threads, on every build). The works are whole numbers,
+  // so the blocks' totals add up exactly.
   std::vector<double>& work = row_work_;
   work.resize(n);
   std::vector<double> block_work(static_cast<std::size_t>(threads_), 0.0);
