@@ -11,6 +11,7 @@
 #include <cstdint>
 #include <limits>
 #include <string>
+#include <vector>
 
 #include "../brute_force_event_driven.hpp"
 #include "enskog/core/error.hpp"
@@ -265,6 +266,40 @@ TEST(HardEngine, TrajectoryDoesNotDependOnTheSkin) {
   EXPECT_LT(largest_difference(a, b), 1e-9 * a.diameter);
   RecordProperty("collisions", ::testing::PrintToString(engine_a.collisions()));
   RecordProperty("largest_position_difference", ::testing::PrintToString(largest_difference(a, b)));
+}
+
+TEST(HardEngine, TrajectoryDoesNotDependOnTheCellReach) {
+  // Finer cells change which stencil a rebuild scans and in what order its centres come,
+  // not which pairs it finds: every reach gives the same events.
+  const System start = small_system({500, "random", 0.3}, 8);
+  std::vector<System> runs;
+  std::vector<std::uint64_t> collisions, rebuilds;
+  for (const int reach : {1, 2, 3}) {
+    System s = start;
+    HardEngineSettings settings;
+    settings.cell_reach = reach;
+    HardSphereEngine engine(s, settings);
+    engine.advance_to(4.0);
+    runs.push_back(s);
+    collisions.push_back(engine.collisions());
+    rebuilds.push_back(engine.list_rebuilds());
+  }
+  EXPECT_GT(collisions[0], 2000U);
+  EXPECT_GT(rebuilds[0], 500U);
+  for (std::size_t k = 1; k < runs.size(); ++k) {
+    EXPECT_EQ(collisions[k], collisions[0]) << "reach " << k + 1;
+    EXPECT_EQ(rebuilds[k], rebuilds[0]) << "reach " << k + 1;
+    EXPECT_LT(largest_difference(runs[k], runs[0]), 1e-9 * start.diameter) << "reach " << k + 1;
+  }
+}
+
+TEST(HardEngine, RefusesACellReachOutsideOneToThree) {
+  for (const int reach : {0, 4}) {
+    System s = small_system({108, "random", 0.3}, 9);
+    HardEngineSettings settings;
+    settings.cell_reach = reach;
+    EXPECT_THROW(construct(s, settings), Error) << reach;
+  }
 }
 
 TEST(HardEngine, TrajectoryDoesNotDependOnTheListEntryWidth) {

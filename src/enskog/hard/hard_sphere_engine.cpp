@@ -122,6 +122,9 @@ HardSphereEngine::HardSphereEngine(System& system, const HardEngineSettings& set
     }
   }
   reach_ = settings.cell_reach;
+  if (reach_ < 1 || reach_ > most_cell_reach) {
+    throw Error(fmt::format("hard-sphere engine: cell reach {} must be 1 to {}", reach_, most_cell_reach));
+  }
   cells_per_side_ = static_cast<int>(std::floor(length_ * reach_ / (list_diameter + settings.skin)));
   if (cells_per_side_ < 2 * reach_ + 1) cells_per_side_ = 1;  // the stencil would visit cells twice
   // Through a sliding boundary the scan covers 2 (d + skin + margin) along x at any offset.

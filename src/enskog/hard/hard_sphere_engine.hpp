@@ -50,7 +50,7 @@ struct HardEngineSettings {
   double restitution = 1.0;
   double skin = 0.6;           // neighbour shell: list radius d + skin, rebuild after skin/2
   double elastic_below = 0.0;  // normal speed below which collisions are elastic (0: never)
-  int cell_reach = 1;          // cells of (d + skin) / reach: finer cells, fewer centres tested
+  int cell_reach = 1;          // cells of (d + skin) / reach (1 to 3): finer cells, fewer centres tested
   // Lubachevsky-Stillinger compression: the diameter grows at this rate from the System's
   // diameter; list_diameter is the largest it will reach (the lists are sized for it).
   double growth_rate = 0.0;
@@ -174,7 +174,8 @@ class HardSphereEngine {
   // Every centre j != i within the list radius of c_i (and a few a hair beyond it, see
   // scan_radius2_), in near_now_; valid until the next call.
   std::span<const std::uint32_t> centres_near(std::uint32_t i);
-  void scan_sheared(double xi, double yi, double zi, int ix, int iy, int iz);  // its stencil, sheared
+  void scan_sheared(double xi, double yi, double zi, int ix, int iy, int iz);            // its stencil, sheared
+  std::size_t lay_out_stencil(double xi, double yi, double zi, int ix, int iy, int iz);  // and not
   void check_collapse();
 
   System& system_;
@@ -233,6 +234,7 @@ class HardSphereEngine {
     return Centre{static_cast<float>(b.x), static_cast<float>(b.y), static_cast<float>(b.z), 0};
   }
   int cells_per_side_ = 1;
+  static constexpr int most_cell_reach = 3;
   int reach_ = 1;
   double cell_size_ = 0.0;
   double scan_radius2_ = 0.0;
@@ -247,13 +249,21 @@ class HardSphereEngine {
   }
   std::vector<std::uint32_t> cell_count_;
   void grow_cells();
-  struct PackScan {  // a pack of a scan, the shift that brings it next to c_i, its used lanes
-    const CentrePack* pack;
-    float bx, by, bz;
-    float margin;  // |dx| counts this much less (the shear margin through the y boundary)
-    unsigned lanes;
+  // A scan's stencil: per cell, the shift that brings its centres next to c_i (and the
+  // shear margin |dx| counts less through the y boundary); per pack, where it is in
+  // cell_packs_, its cell's shift and its used lanes (8 bytes: a stencil writes one for
+  // every pack of room in every cell).
+  struct alignas(16) ScanShift {
+    float bx, by, bz, margin;
   };
-  std::vector<PackScan> scan_;  // scratch of centres_near
+  struct PackScan {
+    std::uint32_t pack;
+    std::uint16_t shift;
+    std::uint16_t lanes;
+  };
+  static_assert(sizeof(PackScan) == 8);
+  std::vector<ScanShift> scan_shifts_;  // scratch of centres_near
+  std::vector<PackScan> scan_;
 
   double kinetic_ = 0.0;
   double last_event_time_ = 0.0;

@@ -5,12 +5,18 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <array>
+#include <bit>
 #include <cmath>
 #include <limits>
 
 #include "enskog/core/error.hpp"
 #include "enskog/hard/hard_sphere_engine.hpp"
 #include "enskog/hard/simd.hpp"
+
+#if defined(__SSSE3__)
+#include <immintrin.h>
+#endif
 
 namespace enskog {
 
@@ -106,18 +112,114 @@ void HardSphereEngine::scan_sheared(double xi, double yi, double zi, int ix, int
         const auto side = static_cast<std::size_t>(m);
         const std::size_t c =
             (static_cast<std::size_t>(cx) * side + static_cast<std::size_t>(cy)) * side + static_cast<std::size_t>(cz);
-        const CentrePack* packs = &pack_of(c, 0);
-        __builtin_prefetch(packs);
+        __builtin_prefetch(&pack_of(c, 0));
         const auto bx = static_cast<float>(sx + (through ? fold + image_shift : 0.0) - xi);
         const auto by = static_cast<float>(sy - yi), bz = static_cast<float>(sz - zi);
+        const auto shift = static_cast<std::uint16_t>(scan_shifts_.size());
+        scan_shifts_.push_back(ScanShift{bx, by, bz, static_cast<float>(margin)});
         const std::uint32_t count = cell_count_[c];
+        const auto first = static_cast<std::uint32_t>(c * (cell_capacity_ / 4));
         for (std::uint32_t k = 0; k < count; k += 4) {
-          scan_.push_back(PackScan{packs + k / 4, bx, by, bz, static_cast<float>(margin),
-                                   count - k >= 4 ? 0xFU : (1U << (count - k)) - 1U});
+          scan_.push_back(PackScan{first + k / 4, shift,
+                                   static_cast<std::uint16_t>(count - k >= 4 ? 0xFU : (1U << (count - k)) - 1U)});
         }
       }
     }
   }
+}
+
+#if defined(__SSSE3__)
+namespace {
+// For each set of hit lanes (bits 0-3), the byte shuffle that moves those lanes' 32-bit
+// entries to the front in order.
+struct alignas(16) LaneShuffle {
+  std::array<std::int8_t, 16> bytes;
+};
+const auto compress_lanes = [] {
+  std::array<LaneShuffle, 16> table{};
+  for (unsigned hits = 0; hits < 16; ++hits) {
+    auto& bytes = table[hits].bytes;
+    bytes.fill(-1);  // zero bytes past the hits
+    int to = 0;
+    for (int lane = 0; lane < 4; ++lane) {
+      if (((hits >> lane) & 1U) == 0) continue;
+      for (int b = 0; b < 4; ++b) bytes[static_cast<std::size_t>(4 * to + b)] = static_cast<std::int8_t>(4 * lane + b);
+      ++to;
+    }
+  }
+  return table;
+}();
+}  // namespace
+#endif
+
+// The ordinary stencil of (2 reach + 1)^3 cells around i's cell (ix, iy, iz), in the order
+// x, y, z, each cell's packs in order, cells wholly beyond the scan radius of c_i left
+// out. Whether a cell is within is a coin toss, and so is how many packs it has: every
+// cell writes all its room's packs and the count moves on by those it uses, so that no
+// branch depends on either. Returns the packs laid out in scan_.
+std::size_t HardSphereEngine::lay_out_stencil(double xi, double yi, double zi, int ix, int iy, int iz) {
+  const int m = cells_per_side_;
+  const auto span = static_cast<std::size_t>(2 * reach_ + 1);
+  const std::uint32_t room_packs = cell_capacity_ / 4;
+  if (scan_.size() < span * span * span * room_packs) scan_.resize(span * span * span * room_packs);
+  if (scan_shifts_.size() < span * span * span) scan_shifts_.resize(span * span * span);
+  // Per axis and offset o: the cell, the shift that brings its centres next to c_i, and
+  // the squared distance from c_i to its slab (0 for its own slab; the scan radius, not
+  // the list radius, is compared, so that a round-off between cell_of and these edges
+  // loses no pair).
+  struct Slab {
+    std::uint32_t cell;
+    float shift;
+    double gap2;
+  };
+  constexpr auto most_span = static_cast<std::size_t>(2 * most_cell_reach + 1);
+  std::array<Slab, most_span> sx, sy, sz;  // NOLINT(cppcoreguidelines-pro-type-member-init): the first span are set
+  const auto slabs = [&](double u, int c, std::array<Slab, most_span>& out) {
+    for (int o = -reach_; o <= reach_; ++o) {
+      const int to = c + o;
+      const double shift = to < 0 ? -length_ : (to >= m ? length_ : 0.0);
+      const int wrapped = to < 0 ? to + m : (to >= m ? to - m : to);
+      const double g = o < 0 ? u - c * cell_size_ : (o > 0 ? (c + 1) * cell_size_ - u : 0.0);
+      out[static_cast<std::size_t>(o + reach_)] =
+          Slab{static_cast<std::uint32_t>(wrapped), static_cast<float>(shift - u), o == 0 ? 0.0 : g * g};
+    }
+  };
+  slabs(xi, ix, sx);
+  slabs(yi, iy, sy);
+  slabs(zi, iz, sz);
+  const auto side = static_cast<std::uint32_t>(m);
+  std::size_t found = 0;
+  std::uint16_t shift = 0;
+  for (std::size_t a = 0; a < span; ++a) {
+    for (std::size_t b = 0; b < span; ++b) {
+      const double gxy = sx[a].gap2 + sy[b].gap2;
+      for (std::size_t c = 0; c < span; ++c, ++shift) {
+        const std::uint32_t cell = (sx[a].cell * side + sy[b].cell) * side + sz[c].cell;
+        const std::uint32_t first = cell * room_packs;
+        __builtin_prefetch(&cell_packs_[first]);
+        scan_shifts_[shift] = ScanShift{sx[a].shift, sy[b].shift, sz[c].shift, 0.0F};
+        const std::uint32_t count = cell_count_[cell];
+        PackScan* out = &scan_[found];
+        if (std::endian::native == std::endian::little && room_packs < 16) {
+          // The used lanes, four bits a pack, and each entry written as one word.
+          const std::uint64_t used = (std::uint64_t{1} << count) - 1U;  // count < 64 here
+          const std::uint64_t entry = first | (std::uint64_t{shift} << 32U);
+          for (std::uint32_t k = 0; k < room_packs; ++k) {
+            out[k] = std::bit_cast<PackScan>((entry + k) | (((used >> (4U * k)) & 0xFU) << 48U));
+          }
+        } else {
+          for (std::uint32_t k = 0; k < room_packs; ++k) {
+            const int left = std::clamp(static_cast<int>(count) - 4 * static_cast<int>(k), 0, 4);
+            out[k] = PackScan{first + k, shift, static_cast<std::uint16_t>(0xFU >> static_cast<unsigned>(4 - left))};
+          }
+        }
+        // (count + 3) / 4 packs if the cell is within, else none, without a branch.
+        const auto within = static_cast<std::size_t>(gxy + sz[c].gap2 < scan_radius2_);
+        found += within * static_cast<std::size_t>((count + 3) / 4);
+      }
+    }
+  }
+  return found;
 }
 
 // The stencil of cells around i's cell is laid out first as a list of packs, each with
@@ -151,61 +253,34 @@ std::span<const std::uint32_t> HardSphereEngine::centres_near(std::uint32_t i) {
     return {near_now_.data(), found};
   }
   const int m = cells_per_side_;
-  scan_.clear();
   const auto cell = static_cast<int>(bodies_[i].cell);
   const int ix = cell / (m * m), iy = (cell / m) % m, iz = cell % m;
-  // A neighbouring cell index and the shift that brings its centres next to i.
-  const auto wrap = [&](int c, double& shift) {
-    shift = c < 0 ? -length_ : (c >= m ? length_ : 0.0);
-    return c < 0 ? c + m : (c >= m ? c - m : c);
-  };
-  // Squared distance from c_i to the slab of cells at offset o along one axis (0 for
-  // its own slab): stencil cells beyond the scan radius are skipped (the scan radius, not
-  // the list radius, so that a round-off between cell_of and these edges loses no pair).
-  const auto gap2 = [&](double u, int c, int o) {
-    const double g = o < 0 ? u - c * cell_size_ : (o > 0 ? (c + 1) * cell_size_ - u : 0.0);
-    return o == 0 ? 0.0 : g * g;
-  };
+  std::size_t packs_found = 0;
   // Only the cells next to the sliding boundary need the sheared stencil.
   if (jump_ != 0.0 && (iy < reach_ || iy >= m - reach_)) {
+    scan_.clear();
+    scan_shifts_.clear();
     scan_sheared(xi, yi, zi, ix, iy, iz);
+    packs_found = scan_.size();
   } else {
-    for (int ox = -reach_; ox <= reach_; ++ox) {
-      const double gx = gap2(xi, ix, ox);
-      if (gx >= scan_radius2_) continue;
-      double sx = 0.0;
-      const int cx = wrap(ix + ox, sx);
-      for (int oy = -reach_; oy <= reach_; ++oy) {
-        const double gxy = gx + gap2(yi, iy, oy);
-        if (gxy >= scan_radius2_) continue;
-        double sy = 0.0;
-        const int cy = wrap(iy + oy, sy);
-        for (int oz = -reach_; oz <= reach_; ++oz) {
-          if (gxy + gap2(zi, iz, oz) >= scan_radius2_) continue;
-          double sz = 0.0;
-          const int cz = wrap(iz + oz, sz);
-          const auto side = static_cast<std::size_t>(m);
-          const std::size_t c = (static_cast<std::size_t>(cx) * side + static_cast<std::size_t>(cy)) * side +
-                                static_cast<std::size_t>(cz);
-          const CentrePack* packs = &pack_of(c, 0);
-          __builtin_prefetch(packs);
-          const auto bx = static_cast<float>(sx - xi), by = static_cast<float>(sy - yi),
-                     bz = static_cast<float>(sz - zi);
-          const std::uint32_t count = cell_count_[c];
-          for (std::uint32_t k = 0; k < count; k += 4) {
-            scan_.push_back(
-                PackScan{packs + k / 4, bx, by, bz, 0.0F, count - k >= 4 ? 0xFU : (1U << (count - k)) - 1U});
-          }
-        }
-      }
+    packs_found = lay_out_stencil(xi, yi, zi, ix, iy, iz);
+  }
+  // i is among them (its own centre): its lane is left out.
+  {
+    const std::uint32_t own = bodies_[i].cell * (cell_capacity_ / 4) + centres_[i].slot / 4;
+    const auto own_lane = static_cast<std::uint16_t>(1U << (centres_[i].slot % 4));
+    for (std::size_t k = 0; k < packs_found; ++k) {
+      if (scan_[k].pack == own) scan_[k].lanes &= static_cast<std::uint16_t>(~own_lane);
     }
   }
-  room(4 * scan_.size());
+  room(4 * packs_found);
   std::uint32_t* out = near_now_.data();
   const auto radius2 = static_cast<float>(scan_radius2_);
   const bool sheared = jump_ != 0.0;
-  for (const PackScan& s : scan_) {
-    const CentrePack& p = *s.pack;
+  for (std::size_t k = 0; k < packs_found; ++k) {
+    const PackScan& scan = scan_[k];
+    const CentrePack& p = cell_packs_[scan.pack];
+    const ScanShift& s = scan_shifts_[scan.shift];
 #if defined(__SSE2__)
     __m128 dx = _mm_add_ps(_mm_load_ps(p.x), _mm_set1_ps(s.bx));
     if (sheared) {  // |dx| less the pack's shear margin, at least 0
@@ -214,23 +289,30 @@ std::span<const std::uint32_t> HardSphereEngine::centres_near(std::uint32_t i) {
     const __m128 dy = _mm_add_ps(_mm_load_ps(p.y), _mm_set1_ps(s.by));
     const __m128 dz = _mm_add_ps(_mm_load_ps(p.z), _mm_set1_ps(s.bz));
     const __m128 r2 = _mm_add_ps(_mm_add_ps(_mm_mul_ps(dx, dx), _mm_mul_ps(dy, dy)), _mm_mul_ps(dz, dz));
-    const unsigned hits = static_cast<unsigned>(_mm_movemask_ps(_mm_cmplt_ps(r2, _mm_set1_ps(radius2)))) & s.lanes;
+    const unsigned hits = static_cast<unsigned>(_mm_movemask_ps(_mm_cmplt_ps(r2, _mm_set1_ps(radius2)))) & scan.lanes;
 #else
     unsigned hits = 0;
     for (int l = 0; l < 4; ++l) {
       const float dx = std::max(0.0F, std::abs(p.x[l] + s.bx) - s.margin), dy = p.y[l] + s.by, dz = p.z[l] + s.bz;
       if (dx * dx + dy * dy + dz * dz < radius2) hits |= 1U << l;
     }
-    hits &= s.lanes;
+    hits &= scan.lanes;
 #endif
+#if defined(__SSSE3__)
+    // The hit lanes' indices moved to the front, in order, and written at once (the
+    // room holds four entries past every pack's start).
+    const __m128i indices = _mm_load_si128(reinterpret_cast<const __m128i*>(p.index));
+    const __m128i order = _mm_load_si128(reinterpret_cast<const __m128i*>(compress_lanes[hits].bytes.data()));
+    _mm_storeu_si128(reinterpret_cast<__m128i*>(out + found), _mm_shuffle_epi8(indices, order));
+    found += static_cast<std::size_t>(__builtin_popcount(hits));
+#else
     for (unsigned l = 0; l < 4; ++l) {
       out[found] = p.index[l];
       found += (hits >> l) & 1U;
     }
+#endif
   }
-  // i itself is among them (its own centre); take it out, keeping the order.
-  std::uint32_t* end = std::remove(out, out + found, i);
-  return {out, static_cast<std::size_t>(end - out)};
+  return {out, found};
 }
 
 void HardSphereEngine::build_all_lists() {
