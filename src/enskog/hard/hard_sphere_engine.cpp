@@ -6,7 +6,6 @@
 #include <cassert>
 #include <cmath>
 #include <limits>
-#include <type_traits>
 
 #include "enskog/core/error.hpp"
 #include "enskog/hard/collision_rule.hpp"
@@ -15,17 +14,6 @@
 namespace enskog {
 
 namespace {
-
-// Time until a particle at p from its shell centre, moving at v, is `radius2` away from
-// it (p inside: exactly one positive root).
-double shell_exit_time(const Vec3& p, const Vec3& v, double radius2) {
-  const double a = dot(v, v);
-  if (a <= 0.0) return never;
-  const double b = dot(p, v);
-  const double c = dot(p, p) - radius2;  // <= 0
-  const double root = std::sqrt(std::max(0.0, b * b - a * c));
-  return b >= 0.0 ? -c / (b + root) : (root - b) / a;
-}
 
 // Spreads the low 10 bits of v to every third bit (for a 30-bit Morton key).
 std::uint32_t spread_bits(std::uint32_t v) {
@@ -152,118 +140,6 @@ HardSphereEngine::HardSphereEngine(System& system, const HardEngineSettings& set
   calendar_.set_all(n, [&](std::size_t i) { return calendar_.time(i); });  // buckets sized from the events
 }
 
-namespace {
-
-// Positions (x, y, z, t) and velocities of the bodies in one pack, lane by lane.
-struct PackedBodies {
-  simd::Pack x, y, z, t, vx, vy, vz;
-};
-
-template <class Body>
-PackedBodies gather(const Body* const* b) {
-  PackedBodies p;
-#if defined(__AVX2__)
-  simd::transpose(&b[0]->x, &b[1]->x, &b[2]->x, &b[3]->x, p.x, p.y, p.z, p.t);
-  simd::Pack unused;
-  simd::transpose(&b[0]->vx, &b[1]->vx, &b[2]->vx, &b[3]->vx, p.vx, p.vy, p.vz, unused);
-#elif defined(__SSE2__)
-  const auto pair = [&](const double* a0, const double* a1, simd::Pack& lo, simd::Pack& hi) {
-    const simd::Pack u = _mm_load_pd(a0), v = _mm_load_pd(a1);
-    lo = _mm_unpacklo_pd(u, v);
-    hi = _mm_unpackhi_pd(u, v);
-  };
-  pair(&b[0]->x, &b[1]->x, p.x, p.y);
-  pair(&b[0]->z, &b[1]->z, p.z, p.t);
-  pair(&b[0]->vx, &b[1]->vx, p.vx, p.vy);
-  simd::Pack unused;
-  pair(&b[0]->vz, &b[1]->vz, p.vz, unused);
-#else
-  p = PackedBodies{b[0]->x, b[0]->y, b[0]->z, b[0]->t, b[0]->vx, b[0]->vy, b[0]->vz};
-#endif
-  return p;
-}
-
-}  // namespace
-
-template <bool Growing, bool Sheared, class Lists>
-void HardSphereEngine::predict_pack(std::uint32_t i, Lists& lists) {
-  using namespace simd;
-  Body& bi = bodies_[i];
-  move_to_now(bi);
-  auto* list = lists.row(i);
-  const std::uint32_t count = lists.count(i);
-  // Pad the last pack with the body that never collides (lists keep `width` spare slots).
-  using Index = std::remove_reference_t<decltype(*list)>;
-  for (int l = 0; l < width; ++l) list[count + static_cast<std::uint32_t>(l)] = static_cast<Index>(n_);
-  const Body* bodies = bodies_.data();
-  const Pack xi = set1(bi.x), yi = set1(bi.y), zi = set1(bi.z);
-  const Pack vxi = set1(bi.vx), vyi = set1(bi.vy), vzi = set1(bi.vz);
-  const Pack now = set1(now_), length = set1(length_), inv_length = set1(inv_length_);
-  const double sigma = diameter();
-  const Pack d2 = set1(sigma * sigma), infinite = set1(never), magic = set1(round_magic);
-  const Pack growth_diameter = set1(sigma * growth_), growth2 = set1(growth_ * growth_);
-  const Pack offset = set1(Sheared ? shear_offset() : 0.0), jump = set1(jump_);
-  // Per lane: the earliest collision so far and its list position (-1: none yet).
-  Pack best = infinite;
-  Pack best_at = set1(-1.0);
-  alignas(32) double lane_positions[width];
-  for (int l = 0; l < width; ++l) lane_positions[l] = l;
-  Pack at = load(lane_positions);
-  const Pack step = set1(width);
-  const Body* pack[width];
-  for (std::uint32_t k = 0; k < count; k += width) {
-    for (int l = 0; l < width; ++l) pack[l] = bodies + list[k + static_cast<std::uint32_t>(l)];
-    const PackedBodies b = gather(pack);
-    const Pack dt = sub(now, b.t);
-    Pack dx = sub(add(b.x, mul(b.vx, dt)), xi);
-    Pack dy = sub(add(b.y, mul(b.vy, dt)), yi);
-    Pack dz = sub(add(b.z, mul(b.vz, dt)), zi);
-    Pack dvx = sub(b.vx, vxi);
-    if constexpr (Sheared) {
-      // The image one period in y away sits offset further along x and moves at +G L.
-      const Pack periods = round(mul(dy, inv_length), magic);
-      dy = sub(dy, mul(length, periods));
-      dx = sub(dx, mul(offset, periods));
-      dvx = sub(dvx, mul(jump, periods));
-    } else {
-      dy = sub(dy, mul(length, round(mul(dy, inv_length), magic)));
-    }
-    dx = sub(dx, mul(length, round(mul(dx, inv_length), magic)));
-    dz = sub(dz, mul(length, round(mul(dz, inv_length), magic)));
-    const Pack t = contact_time<Pack, Growing>(dx, dy, dz, dvx, sub(b.vy, vyi), sub(b.vz, vzi), d2, infinite,
-                                               growth_diameter, growth2);
-    const Pack earlier = less(t, best);
-    best = select(earlier, t, best);
-    best_at = select(earlier, at, best_at);
-    at = add(at, step);
-  }
-  alignas(32) double times[width];
-  alignas(32) double where[width];
-  store(times, best);
-  store(where, best_at);
-  int lane = 0;
-  for (int l = 1; l < width; ++l) {
-    if (times[l] < times[lane] || (times[l] == times[lane] && where[l] < where[lane])) lane = l;
-  }
-  double time = times[lane];
-  std::int32_t partner =
-      where[lane] < 0.0 ? shell_exit : static_cast<std::int32_t>(list[static_cast<int>(where[lane])]);
-  // The shell exit (first on a tie), worked out only where it may come first: the distance
-  // from the centre is convex in time, so a particle still inside its shell at the
-  // collision has not left it before. Most predictions skip a square root and a division.
-  const Vec3 from_centre{bi.x - centres_[i].x, bi.y - centres_[i].y, bi.z - centres_[i].z};
-  const Vec3 velocity{bi.vx, bi.vy, bi.vz};
-  const Vec3 at_collision = from_centre + velocity * time;
-  if (!(time < never) || !(dot(at_collision, at_collision) < half_skin2_)) {
-    const double exit = shell_exit_time(from_centre, velocity, half_skin2_);
-    if (exit <= time) {
-      time = exit;
-      partner = shell_exit;
-    }
-  }
-  calendar_.set(i, now_ + time, Event{partner, partner >= 0 ? bodies_[static_cast<std::size_t>(partner)].count : 0U});
-}
-
 void HardSphereEngine::collide_pair(std::uint32_t i, std::uint32_t j) {
   Body& a = bodies_[i];
   Body& b = bodies_[j];
@@ -349,8 +225,7 @@ bool HardSphereEngine::advance_to(double t, std::uint64_t collision_limit) {
       predict(i);
     } else {
       collide_pair(i, j);
-      predict(i);
-      predict(j);
+      predict_pair(i, j);
     }
     if (hook_ != nullptr) hook_(hook_context_, *this);
   }

@@ -11,7 +11,8 @@
 // at time t and copies the state into the System, which the observers and drivers read
 // and write.
 //
-// The neighbour-shell machinery (cells, lists, rebuilds) is in neighbor_shells.cpp.
+// The predictions are in prediction.cpp, the neighbour-shell machinery (cells, lists,
+// rebuilds) in neighbor_shells.cpp.
 //
 // The engine keeps its own working copy in a layout that suits events (one cache line
 // per particle, since an event touches a few random particles whole), and the System
@@ -42,6 +43,7 @@
 #include "enskog/hard/collision_sums.hpp"
 #include "enskog/hard/event_calendar.hpp"
 #include "enskog/hard/neighbor_lists.hpp"
+#include "enskog/hard/simd.hpp"
 #include "enskog/serial/checkpoint.hpp"
 
 namespace enskog {
@@ -135,8 +137,33 @@ class HardSphereEngine {
       }
     });
   }
+  // i's and then j's event, their lists scanned in one loop.
+  void predict_pair(std::uint32_t i, std::uint32_t j) {
+    with_lists([&](auto& lists) {
+      if (growth_ != 0.0) {
+        predict_two<true, false>(i, j, lists);
+      } else if (jump_ != 0.0) {
+        predict_two<false, true>(i, j, lists);
+      } else {
+        predict_two<false, false>(i, j, lists);
+      }
+    });
+  }
+  // What a scan of a list needs in every lane (hard_sphere_engine.cpp).
+  struct PackConstants {
+    simd::Pack now, length, inv_length, d2, infinite, magic, growth_diameter, growth2, offset, jump;
+  };
+  template <bool Growing, bool Sheared>
+  [[nodiscard]] PackConstants pack_constants() const;
+  template <bool Growing, bool Sheared, class Index>
+  struct ListScan;
   template <bool Growing, bool Sheared, class Lists>
   void predict_pack(std::uint32_t i, Lists& lists);
+  template <bool Growing, bool Sheared, class Lists>
+  void predict_two(std::uint32_t i, std::uint32_t j, Lists& lists);
+  // Sets i's event from its scan: the earliest collision or the shell exit.
+  template <class Scan>
+  void file_prediction(std::uint32_t i, const Scan& scan);
   // Starts loading what a prediction of i reads first (its body, shell centre and list),
   // so that these misses overlap instead of following each other.
   void prefetch_own_data(std::uint32_t i) const {
