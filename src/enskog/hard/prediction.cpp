@@ -108,19 +108,15 @@ struct HardSphereEngine::ListScan {
     at = add(at, set1(width));
   }
 
-  // The earliest collision over the lanes (ties: the earlier list position) and its partner.
+  // The earliest collision over the lanes (ties: the earlier list position) and its
+  // partner, without branches (which lane wins is a coin toss).
   [[nodiscard]] double earliest(std::int32_t& partner) const {
     using namespace simd;
-    alignas(32) double times[width];
-    alignas(32) double where[width];
-    store(times, best);
-    store(where, best_at);
-    int lane = 0;
-    for (int l = 1; l < width; ++l) {
-      if (times[l] < times[lane] || (times[l] == times[lane] && where[l] < where[lane])) lane = l;
-    }
-    partner = where[lane] < 0.0 ? shell_exit : static_cast<std::int32_t>(list[static_cast<int>(where[lane])]);
-    return times[lane];
+    const double time = lowest(best);
+    const double where = lowest(select(equal(best, set1(time)), best_at, set1(never)));
+    const auto entry = static_cast<std::int32_t>(list[static_cast<int>(std::max(where, 0.0))]);
+    partner = where < 0.0 ? shell_exit : entry;
+    return time;
   }
 };
 
@@ -180,19 +176,18 @@ void HardSphereEngine::file_prediction(std::uint32_t i, const Scan& scan) {
   const Body& bi = bodies_[i];
   std::int32_t partner = shell_exit;
   double time = scan.earliest(partner);
-  // The shell exit (first on a tie), worked out only where it may come first: the distance
-  // from the centre is convex in time, so a particle still inside its shell at the
-  // collision has not left it before. Most predictions skip a square root and a division.
+  // The shell exit (first on a tie) where it may come first: the distance from the
+  // centre is convex in time, so a particle still inside its shell at the collision has
+  // not left it before. Worked out always and chosen without a branch, since whether it
+  // comes first is hard to predict.
   const Vec3 from_centre{bi.x - centres_[i].x, bi.y - centres_[i].y, bi.z - centres_[i].z};
   const Vec3 velocity{bi.vx, bi.vy, bi.vz};
   const Vec3 at_collision = from_centre + velocity * time;
-  if (!(time < never) || !(dot(at_collision, at_collision) < half_skin2_)) {
-    const double exit = shell_exit_time(from_centre, velocity, half_skin2_);
-    if (exit <= time) {
-      time = exit;
-      partner = shell_exit;
-    }
-  }
+  const bool may_exit = !(time < never) || !(dot(at_collision, at_collision) < half_skin2_);
+  const double exit = shell_exit_time(from_centre, velocity, half_skin2_);
+  const bool exits = may_exit && exit <= time;
+  time = exits ? exit : time;
+  partner = exits ? shell_exit : partner;
   calendar_.set(i, now_ + time, Event{partner, partner >= 0 ? bodies_[static_cast<std::size_t>(partner)].count : 0U});
 }
 

@@ -33,6 +33,12 @@ inline Pack either(Pack a, Pack b) { return _mm256_or_pd(a, b); }
 // Lanes of `yes` where mask is set, else `no`.
 inline Pack select(Pack mask, Pack yes, Pack no) { return _mm256_blendv_pd(no, yes, mask); }
 inline unsigned bits(Pack mask) { return static_cast<unsigned>(_mm256_movemask_pd(mask)); }
+inline Pack equal(Pack a, Pack b) { return _mm256_cmp_pd(a, b, _CMP_EQ_OQ); }
+// The smallest lane (no NaN lanes).
+inline double lowest(Pack a) {
+  const Pack m = _mm256_min_pd(a, _mm256_permute_pd(a, 0x5));
+  return _mm_cvtsd_f64(_mm_min_pd(_mm256_castpd256_pd128(m), _mm256_extractf128_pd(m, 1)));
+}
 // Rows r0..r3 of four doubles (x, y, z, w) each, as columns X, Y, Z, W.
 inline void transpose(const double* r0, const double* r1, const double* r2, const double* r3, Pack& x, Pack& y, Pack& z,
                       Pack& w) {
@@ -62,6 +68,8 @@ inline Pack both(Pack a, Pack b) { return _mm_and_pd(a, b); }
 inline Pack either(Pack a, Pack b) { return _mm_or_pd(a, b); }
 inline Pack select(Pack mask, Pack yes, Pack no) { return _mm_or_pd(_mm_and_pd(mask, yes), _mm_andnot_pd(mask, no)); }
 inline unsigned bits(Pack mask) { return static_cast<unsigned>(_mm_movemask_pd(mask)); }
+inline Pack equal(Pack a, Pack b) { return _mm_cmpeq_pd(a, b); }
+inline double lowest(Pack a) { return _mm_cvtsd_f64(_mm_min_sd(a, _mm_unpackhi_pd(a, a))); }
 #else
 inline constexpr int width = 1;
 using Pack = double;
@@ -84,6 +92,8 @@ inline double set1(double v) { return v; }
 inline double load(const double* p) { return *p; }
 inline void store(double* p, double a) { *p = a; }
 inline unsigned bits(double mask) { return mask != 0.0 ? 1U : 0U; }
+inline double equal(double a, double b) { return a == b ? 1.0 : 0.0; }
+inline double lowest(double a) { return a; }
 #endif
 
 // Nearest integer of |a| < 2^51 in round-to-nearest mode without SSE4.1: adding and
