@@ -161,7 +161,7 @@ std::size_t HardSphereEngine::lay_out_stencil(double xi, double yi, double zi, i
   const int m = cells_per_side_;
   const auto span = static_cast<std::size_t>(2 * reach_ + 1);
   const std::uint32_t room_packs = cell_capacity_ / 4;
-  if (scan_.size() < span * span * span * room_packs) scan_.resize(span * span * span * room_packs);
+  if (scan_.size() < span * span * span * room_packs + 3) scan_.resize(span * span * span * room_packs + 3);
   if (scan_shifts_.size() < span * span * span) scan_shifts_.resize(span * span * span);
   // Per axis and offset o: the cell, the shift that brings its centres next to c_i, and
   // the squared distance from c_i to its slab (0 for its own slab; the scan radius, not
@@ -201,12 +201,27 @@ std::size_t HardSphereEngine::lay_out_stencil(double xi, double yi, double zi, i
         const std::uint32_t count = cell_count_[cell];
         PackScan* out = &scan_[found];
         if (std::endian::native == std::endian::little && room_packs < 16) {
-          // The used lanes, four bits a pack, and each entry written as one word.
+          // The used lanes, four bits a pack, and each entry written as one word (with
+          // AVX2 four at once: the room of scan_ holds up to three more past the last).
           const std::uint64_t used = (std::uint64_t{1} << count) - 1U;  // count < 64 here
           const std::uint64_t entry = first | (std::uint64_t{shift} << 32U);
+#if defined(__AVX2__)
+          const __m256i step = _mm256_set_epi64x(3, 2, 1, 0);
+          const __m256i nibble = _mm256_set1_epi64x(0xF);
+          for (std::uint32_t k = 0; k < room_packs; k += 4) {
+            const __m256i packs = _mm256_add_epi64(_mm256_set1_epi64x(static_cast<long long>(entry + k)), step);
+            const __m256i lanes =
+                _mm256_and_si256(_mm256_srlv_epi64(_mm256_set1_epi64x(static_cast<long long>(used >> (4U * k))),
+                                                   _mm256_slli_epi64(step, 2)),
+                                 nibble);
+            _mm256_storeu_si256(reinterpret_cast<__m256i*>(out + k),
+                                _mm256_or_si256(packs, _mm256_slli_epi64(lanes, 48)));
+          }
+#else
           for (std::uint32_t k = 0; k < room_packs; ++k) {
             out[k] = std::bit_cast<PackScan>((entry + k) | (((used >> (4U * k)) & 0xFU) << 48U));
           }
+#endif
         } else {
           for (std::uint32_t k = 0; k < room_packs; ++k) {
             const int left = std::clamp(static_cast<int>(count) - 4 * static_cast<int>(k), 0, 4);
