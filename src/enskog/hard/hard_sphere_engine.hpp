@@ -34,6 +34,7 @@
 #include <cstdint>
 #include <limits>
 #include <span>
+#include <type_traits>
 #include <variant>
 #include <vector>
 
@@ -127,33 +128,30 @@ class HardSphereEngine {
   template <class Lists>
   void refill_list(std::uint32_t i, Lists& lists);
   void predict(std::uint32_t i) {
-    with_lists([&](auto& lists) {
-      if (growth_ != 0.0) {
-        predict_pack<true, false>(i, lists);
-      } else if (jump_ != 0.0) {
-        predict_pack<false, true>(i, lists);
-      } else {
-        predict_pack<false, false>(i, lists);
-      }
-    });
+    with_prediction([&](auto growing, auto sheared, auto& lists) { predict_pack<growing, sheared>(i, lists); });
   }
   // i's and then j's event, their lists scanned in one loop.
   void predict_pair(std::uint32_t i, std::uint32_t j) {
+    with_prediction([&](auto growing, auto sheared, auto& lists) { predict_two<growing, sheared>(i, j, lists); });
+  }
+  // Calls f(growing, sheared, lists) with the engine's kind of prediction as constants.
+  template <class F>
+  void with_prediction(F&& f) {
     with_lists([&](auto& lists) {
       if (growth_ != 0.0) {
-        predict_two<true, false>(i, j, lists);
+        f(std::true_type{}, std::false_type{}, lists);
       } else if (jump_ != 0.0) {
-        predict_two<false, true>(i, j, lists);
+        f(std::false_type{}, std::true_type{}, lists);
       } else {
-        predict_two<false, false>(i, j, lists);
+        f(std::false_type{}, std::false_type{}, lists);
       }
     });
   }
-  // What a scan of a list needs in every lane (hard_sphere_engine.cpp).
+  // What a scan of a list needs in every lane (prediction.cpp).
   struct PackConstants {
     simd::Pack now, length, inv_length, d2, infinite, magic, growth_diameter, growth2, offset, jump;
   };
-  template <bool Growing, bool Sheared>
+  template <bool Sheared>
   [[nodiscard]] PackConstants pack_constants() const;
   template <bool Growing, bool Sheared, class Index>
   struct ListScan;

@@ -120,7 +120,7 @@ struct HardSphereEngine::ListScan {
   }
 };
 
-template <bool Growing, bool Sheared>
+template <bool Sheared>
 HardSphereEngine::PackConstants HardSphereEngine::pack_constants() const {
   using namespace simd;
   const double sigma = diameter();
@@ -141,7 +141,7 @@ void HardSphereEngine::predict_pack(std::uint32_t i, Lists& lists) {
   using Index = std::remove_reference_t<decltype(*lists.row(0))>;
   Body& bi = bodies_[i];
   move_to_now(bi);
-  const PackConstants c = pack_constants<Growing, Sheared>();
+  const PackConstants c = pack_constants<Sheared>();
   ListScan<Growing, Sheared, Index> scan(bi, lists.row(i), lists.count(i), n_);
   for (std::uint32_t k = 0; k < scan.count; k += simd::width) scan.scan(k, bodies_.data(), c);
   file_prediction(i, scan);
@@ -155,7 +155,7 @@ void HardSphereEngine::predict_two(std::uint32_t i, std::uint32_t j, Lists& list
   using Index = std::remove_reference_t<decltype(*lists.row(0))>;
   move_to_now(bodies_[i]);
   move_to_now(bodies_[j]);
-  const PackConstants c = pack_constants<Growing, Sheared>();
+  const PackConstants c = pack_constants<Sheared>();
   ListScan<Growing, Sheared, Index> a(bodies_[i], lists.row(i), lists.count(i), n_);
   ListScan<Growing, Sheared, Index> b(bodies_[j], lists.row(j), lists.count(j), n_);
   const Body* bodies = bodies_.data();
