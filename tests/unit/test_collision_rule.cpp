@@ -283,19 +283,28 @@ TEST(EventCalendar, FollowsAnEngineLikeSequenceOverManyTurnsOfTheRing) {
 // Large systems fill buckets with hundreds of entries, which are dealt into sub-buckets
 // and put in order there: every event comes out in the order of (time, index), ties and
 // times a hair apart included, against a full sort of the same entries.
+// Sets particle i's event at time_of(i), for all n, and returns the (time, particle)
+// pairs in the order the calendar must give them.
+template <class TimeOf>
+std::vector<std::pair<double, std::size_t>> set_in_order(EventCalendar<>& calendar, std::size_t n, TimeOf time_of) {
+  std::vector<std::pair<double, std::size_t>> order(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    order[i] = {time_of(), i};
+    calendar.set(i, order[i].first);
+  }
+  std::sort(order.begin(), order.end());
+  return order;
+}
+
 TEST(EventCalendar, TakesLargeBucketsInTheOrderOfTimeThenIndex) {
   auto rng = make_rng(19, RngStream::driver);
   const std::size_t n = 40000;
   EventCalendar<> calendar(n);
-  std::vector<std::pair<double, std::size_t>> order(n);
-  for (std::size_t i = 0; i < n; ++i) {
+  const auto order = set_in_order(calendar, n, [&] {
     const std::uint32_t kind = rng(3);
     const double coarse = 1.0 + 0.001 * static_cast<double>(rng(4000));  // many ties
-    const double t = kind == 0 ? coarse : kind == 1 ? std::nextafter(coarse, 10.0) : 1.0 + 4.0 * uniform01(rng);
-    calendar.set(i, t);
-    order[i] = {t, i};
-  }
-  std::sort(order.begin(), order.end());
+    return kind == 0 ? coarse : kind == 1 ? std::nextafter(coarse, 10.0) : 1.0 + 4.0 * uniform01(rng);
+  });
   for (std::size_t k = 0; k < n; ++k) {
     const auto next = calendar.upcoming();
     ASSERT_EQ(next.particle, order[k].second) << "event " << k;
@@ -303,6 +312,28 @@ TEST(EventCalendar, TakesLargeBucketsInTheOrderOfTimeThenIndex) {
     calendar.set(next.particle, never);
   }
   EXPECT_EQ(calendar.upcoming().time, never);
+}
+
+// The guess of the next events that the engine prefetches for: with no event set into
+// the current bucket after its sort, the entries one and two further down the sorted run
+// are the next two events, and the guess is there for most events.
+TEST(EventCalendar, GuessesTheNextEventsFromTheSortedRun) {
+  auto rng = make_rng(20, RngStream::driver);
+  const std::size_t n = 40000;
+  EventCalendar<> calendar(n);
+  const auto order = set_in_order(calendar, n, [&] { return 1.0 + 4.0 * uniform01(rng); });
+  std::size_t guessed = 0;
+  for (std::size_t k = 0; k + 2 < n; ++k) {
+    ASSERT_EQ(calendar.upcoming().particle, order[k].second);
+    const std::size_t one = calendar.probable(1), two = calendar.probable(2);
+    if (one < n) {
+      ASSERT_EQ(one, order[k + 1].second) << "event " << k;
+      ++guessed;
+    }
+    if (two < n) ASSERT_EQ(two, order[k + 2].second) << "event " << k;
+    calendar.set(order[k].second, never);
+  }
+  EXPECT_GT(guessed, n * 9 / 10);
 }
 
 #if defined(__AVX2__)

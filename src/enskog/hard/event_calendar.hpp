@@ -85,6 +85,14 @@ class EventCalendar {
   }
   [[nodiscard]] double time(std::size_t i) const { return slots_[i].time; }
   [[nodiscard]] const Payload& payload(std::size_t i) const { return slots_[i].payload; }
+  // A guess at the particle of the event `ahead` places after the earliest one, for
+  // prefetching: the entry that far down the current bucket's sorted run (it may be
+  // stale, or a heap entry may come first); the particle count where the run is too short.
+  [[nodiscard]] std::size_t probable(std::size_t ahead) const {
+    const std::size_t at = run_at_ + ahead;
+    return at < run_.size() ? run_[at].particle : slots_.size();
+  }
+  void prefetch_slot(std::size_t i) const { __builtin_prefetch(&slots_[i]); }
 
  private:
   struct Entry {

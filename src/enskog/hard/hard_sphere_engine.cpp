@@ -81,7 +81,7 @@ HardSphereEngine::HardSphereEngine(System& system, const HardEngineSettings& set
   }
   calendar_.reset(n);
   mark_.assign(n, 0);
-  prefetch_rows_ = n >= 8192;  // the bodies and list rows then outgrow a 1 MB L2 cache
+  prefetching_ = n >= 8192;  // the bodies and list rows then outgrow a 1 MB L2 cache
   // List room: the expected neighbour count (the list sphere at the mean density, plus
   // half again for fluctuations) and a pack of padding; lists grow when one fills.
   {
@@ -196,6 +196,26 @@ void HardSphereEngine::check_collapse() {
   collapse_check_time_ = now_;
 }
 
+// Two events ahead, the particle's own lines (body, centre, list row, calendar slot);
+// one event ahead, whose row and slot the last event's call started loading, the bodies
+// of its neighbours and its partner's lines.
+void HardSphereEngine::prefetch_ahead() const {
+  const std::size_t far = calendar_.probable(2);
+  if (far < n_) {
+    prefetch_own_data(static_cast<std::uint32_t>(far));
+    calendar_.prefetch_slot(far);
+  }
+  const std::size_t near = calendar_.probable(1);
+  if (near >= n_) return;
+  const auto next = static_cast<std::uint32_t>(near);
+  with_lists([&](const auto& lists) {
+    const auto* row = lists.row(next);
+    for (std::uint32_t k = 0; k < lists.count(next); ++k) __builtin_prefetch(&bodies_[row[k]]);
+  });
+  const std::int32_t partner = calendar_.payload(near).partner;
+  if (partner >= 0) prefetch_own_data(static_cast<std::uint32_t>(partner));
+}
+
 bool HardSphereEngine::advance_to(double t, std::uint64_t collision_limit) {
   if (!(t >= now_)) throw Error(fmt::format("hard-sphere engine: cannot advance to t = {} before now ({})", t, now_));
   bool reached = true;
@@ -217,6 +237,7 @@ bool HardSphereEngine::advance_to(double t, std::uint64_t collision_limit) {
     const Event ev = calendar_.payload(i);
     prefetch_own_data(i);
     if (ev.partner != shell_exit) prefetch_own_data(static_cast<std::uint32_t>(ev.partner));
+    if (prefetching_) prefetch_ahead();
     if (ev.partner == shell_exit) {
       rebuild_list(i);
       predict(i);

@@ -169,6 +169,9 @@ class HardSphereEngine {
     __builtin_prefetch(&centres_[i]);
     with_lists([&](const auto& lists) { __builtin_prefetch(lists.row(i)); });
   }
+  // Large systems: starts loading what the next two events will probably read, so that
+  // their misses overlap this event's work (hard_sphere_engine.cpp).
+  void prefetch_ahead() const;
   void collide_pair(std::uint32_t i, std::uint32_t j);
   // A delayed state brought to now (the flight is straight).
   void move_to_now(Body& b) const {
@@ -239,7 +242,9 @@ class HardSphereEngine {
   std::vector<std::uint32_t> leaving_, arriving_;  // the neighbours that leave and arrive
   std::vector<std::uint32_t> mark_;
   std::uint32_t mark_epoch_ = 0;
-  bool prefetch_rows_ = false;  // whether a rebuild prefetches the rows it will change (large N)
+  // Large N: whether a rebuild prefetches the rows it will change and each event the
+  // lines of the next two (prefetch_ahead).
+  bool prefetching_ = false;
   // Shell centres, and a cell grid over them: cells of at least (d + skin) / reach, a
   // stencil of (2 reach + 1)^3 cells, each cell a contiguous block of its centres, four
   // to a cache line (a scan then loads one line per four centres where four arrays of

@@ -389,7 +389,7 @@ void HardSphereEngine::refill_list(std::uint32_t i, Lists& lists) {
   // In a large system the rows that change are loaded together first, so that the
   // updates find them in cache instead of waiting for each (+16 % at N = 32000, phi = 0.3;
   // at N = 500 everything is in cache already and the prefetches only cost).
-  if (prefetch_rows_) {
+  if (prefetching_) {
     for (std::size_t k = 0; k < leaving; ++k) lists.prefetch(leaving_[k]);
     for (std::size_t k = 0; k < arriving; ++k) lists.prefetch(arriving_[k]);
   }
