@@ -196,24 +196,27 @@ void HardSphereEngine::check_collapse() {
   collapse_check_time_ = now_;
 }
 
-// Two events ahead, the particle's own lines (body, centre, list row, calendar slot);
-// one event ahead, whose row and slot the last event's call started loading, the bodies
-// of its neighbours and its partner's lines.
+// Three events ahead, the particle's calendar slot; two ahead, whose slot the call before
+// started loading, the lines of the particle and its partner (body, shell centre, list
+// row); one ahead, whose rows were loaded the event before, the bodies of both lists.
 void HardSphereEngine::prefetch_ahead() const {
-  const std::size_t far = calendar_.probable(2);
-  if (far < n_) {
-    prefetch_own_data(static_cast<std::uint32_t>(far));
-    calendar_.prefetch_slot(far);
+  const auto partner_of = [&](std::size_t i) { return calendar_.payload(i).partner; };
+  if (const std::size_t third = calendar_.probable(3); third < n_) calendar_.prefetch_slot(third);
+  if (const std::size_t second = calendar_.probable(2); second < n_) {
+    prefetch_own_data(static_cast<std::uint32_t>(second));
+    if (const std::int32_t partner = partner_of(second); partner >= 0)
+      prefetch_own_data(static_cast<std::uint32_t>(partner));
   }
-  const std::size_t near = calendar_.probable(1);
-  if (near >= n_) return;
-  const auto next = static_cast<std::uint32_t>(near);
+  const std::size_t first = calendar_.probable(1);
+  if (first >= n_) return;
   with_lists([&](const auto& lists) {
-    const auto* row = lists.row(next);
-    for (std::uint32_t k = 0; k < lists.count(next); ++k) __builtin_prefetch(&bodies_[row[k]]);
+    const auto bodies_of = [&](std::uint32_t i) {
+      const auto* row = lists.row(i);
+      for (std::uint32_t k = 0; k < lists.count(i); ++k) __builtin_prefetch(&bodies_[row[k]]);
+    };
+    bodies_of(static_cast<std::uint32_t>(first));
+    if (const std::int32_t partner = partner_of(first); partner >= 0) bodies_of(static_cast<std::uint32_t>(partner));
   });
-  const std::int32_t partner = calendar_.payload(near).partner;
-  if (partner >= 0) prefetch_own_data(static_cast<std::uint32_t>(partner));
 }
 
 bool HardSphereEngine::advance_to(double t, std::uint64_t collision_limit) {

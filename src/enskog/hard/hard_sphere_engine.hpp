@@ -169,7 +169,7 @@ class HardSphereEngine {
     __builtin_prefetch(&centres_[i]);
     with_lists([&](const auto& lists) { __builtin_prefetch(lists.row(i)); });
   }
-  // Large systems: starts loading what the next two events will probably read, so that
+  // Large systems: starts loading what the next three events will probably read, so that
   // their misses overlap this event's work (hard_sphere_engine.cpp).
   void prefetch_ahead() const;
   void collide_pair(std::uint32_t i, std::uint32_t j);
@@ -243,7 +243,7 @@ class HardSphereEngine {
   std::vector<std::uint32_t> mark_;
   std::uint32_t mark_epoch_ = 0;
   // Large N: whether a rebuild prefetches the rows it will change and each event the
-  // lines of the next two (prefetch_ahead).
+  // lines of the next three (prefetch_ahead).
   bool prefetching_ = false;
   // Shell centres, and a cell grid over them: cells of at least (d + skin) / reach, a
   // stencil of (2 reach + 1)^3 cells, each cell a contiguous block of its centres, four
