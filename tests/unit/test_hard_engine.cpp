@@ -4,7 +4,8 @@
 // head-on pair meets at the analytic times, neither a velocity rescale, the
 // neighbour-shell skin nor the width of the list entries changes the trajectory, and
 // the engine reproduces a brute-force event-driven run (tests/brute_force_event_driven.hpp)
-// collision by collision.
+// collision by collision; a system large enough for the engine's prefetching keeps the
+// same invariants.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -319,6 +320,18 @@ TEST(HardEngine, TrajectoryDoesNotDependOnTheListEntryWidth) {
   EXPECT_EQ(engine_a.list_rebuilds(), engine_b.list_rebuilds());
   EXPECT_EQ(largest_difference(a, b), 0.0);
   EXPECT_EQ(largest_velocity_difference(a, b), 0.0);
+}
+
+// From N = 8192 on the engine prefetches the probable next events' lines and a rebuild's
+// rows (the large-system path, which no small system takes): five collisions a particle
+// there keep momentum and energy, and no two spheres overlap at the end.
+TEST(HardEngine, ALargeSystemKeepsMomentumEnergyAndNoOverlap) {
+  System s = small_system({8788, "fcc", 0.45}, 11);
+  HardSphereEngine engine(s, HardEngineSettings{});
+  const double worst_energy = run_collisions(engine, s, 5 * s.size(), 0.05);
+  EXPECT_LT(worst_energy, 1e-12);
+  EXPECT_GT(engine.list_rebuilds(), s.size() / 2);
+  EXPECT_GT(engine.smallest_gap(), -1e-9 * s.diameter);
 }
 
 TEST(HardEngine, ReproducesABruteForceEventDrivenRunCollisionByCollision) {
