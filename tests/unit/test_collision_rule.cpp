@@ -280,11 +280,8 @@ TEST(EventCalendar, FollowsAnEngineLikeSequenceOverManyTurnsOfTheRing) {
   }
 }
 
-// Large systems fill buckets with hundreds of entries, which are dealt into sub-buckets
-// and put in order there: every event comes out in the order of (time, index), ties and
-// times a hair apart included, against a full sort of the same entries.
-// Sets particle i's event at time_of(i), for all n, and returns the (time, particle)
-// pairs in the order the calendar must give them.
+// Sets the event of each particle 0..n-1, in order, at the next time_of(), and returns
+// the (time, particle) pairs in the order the calendar must give them.
 template <class TimeOf>
 std::vector<std::pair<double, std::size_t>> set_in_order(EventCalendar<>& calendar, std::size_t n, TimeOf time_of) {
   std::vector<std::pair<double, std::size_t>> order(n);
@@ -296,6 +293,9 @@ std::vector<std::pair<double, std::size_t>> set_in_order(EventCalendar<>& calend
   return order;
 }
 
+// Large systems fill buckets with hundreds of entries, which are dealt into sub-buckets
+// and put in order there: every event comes out in the order of (time, index), ties and
+// times a hair apart included, against a full sort of the same entries.
 TEST(EventCalendar, TakesLargeBucketsInTheOrderOfTimeThenIndex) {
   auto rng = make_rng(19, RngStream::driver);
   const std::size_t n = 40000;

@@ -322,11 +322,12 @@ TEST(HardEngine, TrajectoryDoesNotDependOnTheListEntryWidth) {
   EXPECT_EQ(largest_velocity_difference(a, b), 0.0);
 }
 
-// From N = 8192 on the engine prefetches the probable next events' lines and a rebuild's
-// rows (the large-system path, which no small system takes): five collisions a particle
-// there keep momentum and energy, and no two spheres overlap at the end.
+// From prefetch_from particles on the engine prefetches the probable next events' lines
+// and a rebuild's rows (the large-system path, which no small system takes): five
+// collisions a particle there keep momentum and energy, and no two spheres overlap at the end.
 TEST(HardEngine, ALargeSystemKeepsMomentumEnergyAndNoOverlap) {
   System s = small_system({8788, "fcc", 0.45}, 11);
+  ASSERT_GE(s.size(), HardSphereEngine::prefetch_from);
   HardSphereEngine engine(s, HardEngineSettings{});
   const double worst_energy = run_collisions(engine, s, 5 * s.size(), 0.05);
   EXPECT_LT(worst_energy, 1e-12);

@@ -81,7 +81,7 @@ HardSphereEngine::HardSphereEngine(System& system, const HardEngineSettings& set
   }
   calendar_.reset(n);
   mark_.assign(n, 0);
-  prefetching_ = n >= 8192;  // the bodies and list rows then outgrow a 1 MB L2 cache
+  prefetching_ = n >= prefetch_from;
   // List room: the expected neighbour count (the list sphere at the mean density, plus
   // half again for fluctuations) and a pack of padding; lists grow when one fills.
   {

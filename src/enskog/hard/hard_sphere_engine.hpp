@@ -67,6 +67,10 @@ struct HardEngineSettings {
 
 class HardSphereEngine {
  public:
+  // From this many particles the bodies and list rows outgrow a 1 MB L2 cache, and the
+  // engine prefetches: a rebuild the rows it will change, each event the probable next
+  // events' lines.
+  static constexpr std::size_t prefetch_from = 8192;
   // The System must hold non-overlapping spheres; throws enskog::Error if two overlap.
   // Reorders the System's particle store for locality (see sort_by_position; ids stay).
   HardSphereEngine(System& system, const HardEngineSettings& settings);
@@ -242,9 +246,7 @@ class HardSphereEngine {
   std::vector<std::uint32_t> leaving_, arriving_;  // the neighbours that leave and arrive
   std::vector<std::uint32_t> mark_;
   std::uint32_t mark_epoch_ = 0;
-  // Large N: whether a rebuild prefetches the rows it will change and each event the
-  // lines of the next three (prefetch_ahead).
-  bool prefetching_ = false;
+  bool prefetching_ = false;  // n_ >= prefetch_from
   // Shell centres, and a cell grid over them: cells of at least (d + skin) / reach, a
   // stencil of (2 reach + 1)^3 cells, each cell a contiguous block of its centres, four
   // to a cache line (a scan then loads one line per four centres where four arrays of
