@@ -43,7 +43,7 @@ struct SoftEngineSettings {
   // as it reads it for the last time, for the pair loop to add the new one to; above, the
   // pair loop clears its block first, a pass of its own, which is then faster: it leaves
   // the forces in the core's cache for the loop (measured on AMD EPYC, Zen 5:
-  // docs/performance.md). The same bits either way.
+  // docs/performance-history.md). The same bits either way.
   std::size_t drift_zeroes_forces_up_to = 16384;
 };
 
