@@ -3,11 +3,13 @@
 //  table of a kinetic-theory quantity.
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <memory>
 #include <sstream>
 #include <utility>
+#include <vector>
 
 #include "commands.hpp"
 #include "enskog/core/error.hpp"
@@ -60,21 +62,118 @@ std::vector<double> parse_range(const std::string& text) {
   return values;
 }
 
+// What `enskog theory` tabulates: each quantity's name, its help, its CSV header, a check
+// of the arguments it needs beyond the common ones, and its row at one phi. One entry a
+// quantity; the help, the allowed names and the dispatch are all read from this table.
+struct TheoryQuantity {
+  const char* name;
+  const char* help;
+  const char* header;
+  void (*check)(const TheoryArgs&);
+  std::string (*row)(const TheoryArgs&, double phi, const theory::ClosureParameters&);
+};
+
+void no_check(const TheoryArgs& /*args*/) {}
+
+// The chosen closure's contact value at phi.
+double g0_at(const TheoryArgs& args, double phi, const theory::ClosureParameters& p) {
+  return theory::contact_value(args.closure, phi, p).value;
+}
+
+void check_shear(const TheoryArgs& args) {
+  if (!(args.shear_rate > 0.0 && std::isfinite(args.shear_rate))) {
+    throw Error("--shear-rate", fmt::format("{}", args.shear_rate), "must be > 0 and finite");
+  }
+  if (!(args.restitution < 1.0)) {
+    throw Error("--e", fmt::format("{}", args.restitution), "must be in (0, 1): elastic spheres heat up forever");
+  }
+}
+
+void check_phi_in_the_unit_interval(double phi) {
+  if (!(phi > 0.0 && phi < 1.0)) throw Error("--phi", fmt::format("{}", phi), "must be in (0, 1)");
+}
+
+const std::vector<TheoryQuantity>& theory_quantities() {
+  static const std::vector<TheoryQuantity> table = {
+      {"g0", "contact value and dg0/dphi", "phi,g0,dg0_dphi", no_check,
+       [](const TheoryArgs& a, double phi, const theory::ClosureParameters& p) {
+         const auto g = theory::contact_value(a.closure, phi, p);
+         return fmt::format("{:.6f},{:.10g},{:.10g}\n", phi, g.value, g.derivative);
+       }},
+      {"y", "= 2 (1 + e) phi g0, eqs 7-8 and 30", "phi,e,g0,y", no_check,
+       [](const TheoryArgs& a, double phi, const theory::ClosureParameters& p) {
+         const double g = g0_at(a, phi, p);
+         return fmt::format("{:.6f},{},{:.10g},{:.10g}\n", phi, a.restitution, g,
+                            theory::inelastic_y(phi, g, a.restitution));
+       }},
+      {"y_carnahan_starling", "eq 29", "phi,y_carnahan_starling", no_check,
+       [](const TheoryArgs& /*a*/, double phi, const theory::ClosureParameters& /*p*/) {
+         check_phi_in_the_unit_interval(phi);
+         return fmt::format("{:.6f},{:.10g}\n", phi, theory::carnahan_starling_y(phi));
+       }},
+      {"y_hansen_goos", "the accurate hard-sphere EOS", "phi,y_hansen_goos", no_check,
+       [](const TheoryArgs& /*a*/, double phi, const theory::ClosureParameters& /*p*/) {
+         check_phi_in_the_unit_interval(phi);
+         return fmt::format("{:.6f},{:.10g}\n", phi, theory::hansen_goos_z(phi) - 1.0);
+       }},
+      // Dilute value (eq 1), the paper's Enskog form (eq 5 or 6), the inelastic one (eq 9
+      // or 10) at --e, and the exact first-Sonine Enskog ratio to the dilute value.
+      {"viscosity", "eqs 1, 5, 9, exact Enskog and Garzo-Dufty at --e",
+       "phi,e,g0,mu0,mu1_eq5,mu2_eq9,eta_over_eta0_enskog,eta_over_eta0_garzo_dufty", no_check,
+       [](const TheoryArgs& a, double phi, const theory::ClosureParameters& p) {
+         const double g = g0_at(a, phi, p);
+         const double d = a.diameter, m = a.mass, t = a.temperature, e = a.restitution;
+         return fmt::format("{:.6f},{},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g}\n", phi, e, g,
+                            theory::dilute_viscosity(d, m, t), theory::enskog_viscosity_paper(phi, g, d, m, t),
+                            theory::inelastic_viscosity(phi, g, e, d, m, t), theory::enskog_viscosity_ratio(phi, g),
+                            theory::garzo_dufty_viscosity(phi, g, e).ratio);
+       }},
+      {"conductivity", "eqs 1, 6, 10 and exact Enskog",
+       "phi,e,g0,lambda0,lambda1_eq6,lambda2_eq10,lambda_over_lambda0_enskog", no_check,
+       [](const TheoryArgs& a, double phi, const theory::ClosureParameters& p) {
+         const double g = g0_at(a, phi, p);
+         const double d = a.diameter, m = a.mass, t = a.temperature, e = a.restitution;
+         return fmt::format("{:.6f},{},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g}\n", phi, e, g,
+                            theory::dilute_conductivity(d, m, t), theory::enskog_conductivity_paper(phi, g, d, m, t),
+                            theory::inelastic_conductivity(phi, g, e, d, m, t),
+                            theory::enskog_conductivity_ratio(phi, g));
+       }},
+      // Energy dissipated per unit volume and time by the collisions of a homogeneous gas.
+      {"dissipation", "Enskog's collision frequency and the collisional dissipation rate at --e",
+       "phi,e,g0,collision_frequency,dissipation_rate", no_check,
+       [](const TheoryArgs& a, double phi, const theory::ClosureParameters& p) {
+         const double g = g0_at(a, phi, p);
+         const double n = theory::number_density(phi, a.diameter);
+         return fmt::format(
+             "{:.6f},{},{:.10g},{:.10g},{:.10g}\n", phi, a.restitution, g,
+             theory::enskog_collision_frequency(n, a.diameter, a.mass, a.temperature, g),
+             theory::collisional_dissipation_rate(n, a.diameter, a.mass, a.temperature, g, a.restitution));
+       }},
+      {"shear_temperature", "the steady T of an undriven gas sheared at --shear-rate, Lun et al. and Garzo-Dufty",
+       "phi,e,shear_rate,g0,temperature_lun1984,temperature_garzo_dufty1999", check_shear,
+       [](const TheoryArgs& a, double phi, const theory::ClosureParameters& p) {
+         const double g = g0_at(a, phi, p);
+         const double e = a.restitution, rate = a.shear_rate;
+         return fmt::format("{:.6f},{},{},{:.10g},{:.10g},{:.10g}\n", phi, e, rate, g,
+                            theory::steady_shear_temperature_lun(phi, g, e, rate, a.diameter, a.mass),
+                            theory::steady_shear_temperature_garzo_dufty(phi, g, e, rate, a.diameter, a.mass));
+       }},
+  };
+  return table;
+}
+
 }  // namespace
 
 Action add_theory_command(CLI::App& app) {
   auto args = std::make_shared<TheoryArgs>();
   auto* cmd = app.add_subcommand("theory", "Tabulate a kinetic-theory quantity against phi (CSV)");
-  cmd->add_option("quantity", args->quantity,
-                  "g0 (contact value and dg0/dphi), y (= 2 (1 + e) phi g0, eqs 7-8 and 30), "
-                  "y_carnahan_starling (eq 29), y_hansen_goos (the accurate hard-sphere EOS), "
-                  "viscosity (eqs 1, 5, 9, exact Enskog and Garzo-Dufty at --e), conductivity (eqs 1, 6, 10 and exact "
-                  "Enskog), dissipation (Enskog's collision frequency and the collisional dissipation rate at --e), "
-                  "shear_temperature (the steady T of an undriven gas sheared at --shear-rate, Lun et al. and "
-                  "Garzo-Dufty)")
-      ->required()
-      ->check(CLI::IsMember({"g0", "y", "y_carnahan_starling", "y_hansen_goos", "viscosity", "conductivity",
-                             "dissipation", "shear_temperature"}));
+  std::string help;
+  std::vector<std::string> names;
+  for (const auto& q : theory_quantities()) {
+    help += fmt::format("{}{} ({})", help.empty() ? "" : ", ", q.name, q.help);
+    names.emplace_back(q.name);
+  }
+  cmd->add_option("quantity", args->quantity, help)->required()->check(CLI::IsMember(names));
   cmd->add_option(
          "--closure", args->closure,
          "g0 closure: " +
@@ -110,80 +209,13 @@ Action add_theory_command(CLI::App& app) {
     p.phi_max = args->phi_max;
     p.ma_ahmadi_mfix_coefficient = args->mfix;
     const auto phis = parse_range(args->phi);
-    std::string csv;
-    if (args->quantity == "g0") {
-      csv = "phi,g0,dg0_dphi\n";
-      for (const double phi : phis) {
-        const auto g = theory::contact_value(args->closure, phi, p);
-        csv += fmt::format("{:.6f},{:.10g},{:.10g}\n", phi, g.value, g.derivative);
-      }
-    } else if (args->quantity == "y") {
-      csv = "phi,e,g0,y\n";
-      for (const double phi : phis) {
-        const double g = theory::contact_value(args->closure, phi, p).value;
-        csv += fmt::format("{:.6f},{},{:.10g},{:.10g}\n", phi, args->restitution, g,
-                           theory::inelastic_y(phi, g, args->restitution));
-      }
-    } else if (args->quantity == "viscosity" || args->quantity == "conductivity") {
-      // Dilute value (eq 1), the paper's Enskog form (eq 5 or 6), the inelastic one (eq 9
-      // or 10) at --e, and the exact first-Sonine Enskog ratio to the dilute value.
-      const bool viscosity = args->quantity == "viscosity";
-      const double d = args->diameter;
-      const double m = args->mass;
-      const double t = args->temperature;
-      csv = viscosity ? "phi,e,g0,mu0,mu1_eq5,mu2_eq9,eta_over_eta0_enskog,eta_over_eta0_garzo_dufty\n"
-                      : "phi,e,g0,lambda0,lambda1_eq6,lambda2_eq10,lambda_over_lambda0_enskog\n";
-      for (const double phi : phis) {
-        const double g = theory::contact_value(args->closure, phi, p).value;
-        const double e = args->restitution;
-        if (viscosity) {
-          csv += fmt::format("{:.6f},{},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g}\n", phi, e, g,
-                             theory::dilute_viscosity(d, m, t), theory::enskog_viscosity_paper(phi, g, d, m, t),
-                             theory::inelastic_viscosity(phi, g, e, d, m, t), theory::enskog_viscosity_ratio(phi, g),
-                             theory::garzo_dufty_viscosity(phi, g, e).ratio);
-        } else {
-          csv += fmt::format("{:.6f},{},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g}\n", phi, e, g,
-                             theory::dilute_conductivity(d, m, t), theory::enskog_conductivity_paper(phi, g, d, m, t),
-                             theory::inelastic_conductivity(phi, g, e, d, m, t),
-                             theory::enskog_conductivity_ratio(phi, g));
-        }
-      }
-    } else if (args->quantity == "dissipation") {
-      // Energy dissipated per unit volume and time by the collisions of a homogeneous gas.
-      csv = "phi,e,g0,collision_frequency,dissipation_rate\n";
-      for (const double phi : phis) {
-        const double g = theory::contact_value(args->closure, phi, p).value;
-        const double n = theory::number_density(phi, args->diameter);
-        csv += fmt::format("{:.6f},{},{:.10g},{:.10g},{:.10g}\n", phi, args->restitution, g,
-                           theory::enskog_collision_frequency(n, args->diameter, args->mass, args->temperature, g),
-                           theory::collisional_dissipation_rate(n, args->diameter, args->mass, args->temperature, g,
-                                                                args->restitution));
-      }
-    } else if (args->quantity == "shear_temperature") {
-      if (!(args->shear_rate > 0.0 && std::isfinite(args->shear_rate))) {
-        throw Error("--shear-rate", fmt::format("{}", args->shear_rate), "must be > 0 and finite");
-      }
-      if (!(args->restitution < 1.0)) {
-        throw Error("--e", fmt::format("{}", args->restitution), "must be in (0, 1): elastic spheres heat up forever");
-      }
-      csv = "phi,e,shear_rate,g0,temperature_lun1984,temperature_garzo_dufty1999\n";
-      for (const double phi : phis) {
-        const double g = theory::contact_value(args->closure, phi, p).value;
-        const double e = args->restitution;
-        const double rate = args->shear_rate;
-        csv += fmt::format("{:.6f},{},{},{:.10g},{:.10g},{:.10g}\n", phi, e, rate, g,
-                           theory::steady_shear_temperature_lun(phi, g, e, rate, args->diameter, args->mass),
-                           theory::steady_shear_temperature_garzo_dufty(phi, g, e, rate, args->diameter, args->mass));
-      }
-    } else {
-      const bool cs = args->quantity == "y_carnahan_starling";
-      csv = cs ? "phi,y_carnahan_starling\n" : "phi,y_hansen_goos\n";
-      for (const double phi : phis) {
-        if (!(phi > 0.0 && phi < 1.0)) throw Error("--phi", fmt::format("{}", phi), "must be in (0, 1)");
-        csv += fmt::format("{:.6f},{:.10g}\n", phi,
-                           cs ? theory::carnahan_starling_y(phi) : theory::hansen_goos_z(phi) - 1.0);
-      }
-    }
+    const auto& table = theory_quantities();
+    const auto q = std::find_if(table.begin(), table.end(), [&](const auto& t) { return args->quantity == t.name; });
+    if (q == table.end())
+      throw Error("quantity", "\"" + args->quantity + "\"", "must be one of the names --help lists");
+    q->check(*args);
+    std::string csv = std::string(q->header) + "\n";
+    for (const double phi : phis) csv += q->row(*args, phi, p);
     if (args->out.empty()) {
       std::fputs(csv.c_str(), stdout);
     } else {

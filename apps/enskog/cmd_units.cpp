@@ -66,14 +66,22 @@ nlohmann::json summary_in_si(const std::string& path, const ReducedPowder& r) {
       {"viscosity_green_kubo", {s.viscosity(), "Pa s"}},
       {"dissipation_rate", {s.dissipation_rate(), "W/m^3"}}};
   nlohmann::json out{{"source", path}};
+  // A number of the summary at key.name, or `fallback` where it has none.
+  const auto number = [&](const nlohmann::json& at, const std::string& key, const char* name, double fallback) {
+    if (!at.is_object() || !at.contains(name)) return fallback;
+    if (!at.at(name).is_number()) throw Error("--summary " + key + "." + name, at.at(name).dump(), "must be a number");
+    return at.at(name).get<double>();
+  };
+  if (!summary.is_object()) throw Error("--summary", "\"" + path + "\"", "must hold a JSON object (a summary.json)");
   for (const auto& [key, scale] : quantities) {
-    if (!summary.contains(key) || !summary[key].contains("mean")) continue;
-    out[key] = {{"mean", summary[key]["mean"].get<double>() * scale.first},
-                {"stderr", summary[key].value("stderr", 0.0) * scale.first},
+    if (!summary.contains(key) || !summary[key].is_object() || !summary[key].contains("mean")) continue;
+    out[key] = {{"mean", number(summary[key], key, "mean", 0.0) * scale.first},
+                {"stderr", number(summary[key], key, "stderr", 0.0) * scale.first},
                 {"unit", scale.second}};
   }
-  if (summary.contains("parameters") && summary["parameters"].contains("contact")) {
-    const double k = summary["parameters"]["contact"].value("stiffness", r.stiffness);
+  if (summary.contains("parameters") && summary["parameters"].is_object() &&
+      summary["parameters"].contains("contact")) {
+    const double k = number(summary["parameters"]["contact"], "parameters.contact", "stiffness", r.stiffness);
     if (std::abs(k / r.stiffness - 1.0) > 1e-6) {
       out["warning"] = fmt::format("the run's contact.stiffness {} is not this powder's {:.10g}", k, r.stiffness);
     }

@@ -9,8 +9,10 @@
 // about as much at 0.54 (AMD EPYC, release build). The mean over sixteen seeds (its
 // scatter a quarter of a run's) is held within 1 % of the target where the paper drives
 // by random acceleration (phi >= 0.45), four of its standard errors, and within 2.5 %
-// at phi = 0.3; each run within 5 %. Four seeds were too few: a change in the last bits
-// of the kicks moved their mean at 0.45 from 1.005 to 0.988. A run's amplitude moves
+// at phi = 0.3; each run within four of a run's scatter or more (10 % at phi = 0.3, 5 %
+// at 0.45 and 0.54: a 5 % bound at 0.3, 2.1 scatters, would fail one of sixteen seeds
+// about every other time the last bits change). Four seeds were too few: a change in
+// the last bits of the kicks moved their mean at 0.45 from 1.005 to 0.988. A run's amplitude moves
 // while measuring by 1.7 % (sd over sixteen seeds) at phi = 0.3, by 1.0 % and 1.2 % at
 // 0.45 (192 runs with these settings of 1026131 and of the build with the AVX-512
 // kernels, whose last bits differ; their mean T 0.9978 and 0.9991 +- 0.0007) and 0.5 %
@@ -18,6 +20,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
 
 #include "../test_support.hpp"
 #include "enskog/app/run_simulation.hpp"
@@ -31,6 +34,7 @@ namespace {
 struct TargetCase {
   double phi;
   double tolerance;    // on the mean T over the seeds
+  double run_bound;    // on each run's mean T
   double most_change;  // of a run's amplitude while measuring
 };
 
@@ -57,7 +61,7 @@ TEST_P(TunedRandomAcceleration, MeanTemperatureOverSeedsOnTheTarget) {
     o.force = true;
     const auto summary = run_simulation(c, o);
     const double t = summary["T"]["mean"];
-    EXPECT_NEAR(t, 1.0, 0.05) << "seed " << seed;
+    EXPECT_NEAR(t, 1.0, GetParam().run_bound) << "seed " << seed;
     EXPECT_TRUE(summary["driver"]["amplitude_tuned"].get<bool>());
     EXPECT_GT(summary["driver"]["amplitude"].get<double>(), 0.0);
     // Settled: the amplitude moves by little while measuring.
@@ -72,8 +76,11 @@ TEST_P(TunedRandomAcceleration, MeanTemperatureOverSeedsOnTheTarget) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Phi, TunedRandomAcceleration,
-                         ::testing::Values(TargetCase{0.3, 0.025, 0.07}, TargetCase{0.45, 0.01, 0.05},
-                                           TargetCase{0.54, 0.01, 0.03}));
+                         ::testing::Values(TargetCase{0.3, 0.025, 0.10, 0.07}, TargetCase{0.45, 0.01, 0.05, 0.05},
+                                           TargetCase{0.54, 0.01, 0.05, 0.03}),
+                         [](const ::testing::TestParamInfo<TargetCase>& info) {
+                           return "phi_0_" + std::to_string(static_cast<int>(std::lround(100 * info.param.phi)));
+                         });
 
 TEST(RandomAcceleration, KicksAddNoMomentum) {
   System s = make_positions("fcc", 500, 0.3, 2.0, 3);

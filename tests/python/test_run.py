@@ -154,13 +154,29 @@ def test_bad_input_to_run(tmp_path, monkeypatch):
     assert not (tmp_path / "tmp").exists()  # no temporary directory made for a bad config
 
 
-# About a second on one core (550000 collisions per second): long enough to interrupt.
+# About a second on one core (550000 collisions per second); lengthened below until a
+# run is long enough to interrupt on this machine, whatever its speed.
 LONG = {**HARD, "system": {**HARD["system"], "n_particles": 500},
         "run": {**HARD["run"], "time": 1000.0, "sample_interval": 1.0}}
 
 
-def test_the_gil_is_released_while_running(tmp_path):
+def _long_enough(out, seconds):
+    """LONG with its run.time doubled until one run takes `seconds` here: the config,
+    that run's output folder, its result and its duration."""
     config = LONG
+    for attempt in range(10):
+        start = time.monotonic()
+        folder = out / f"sizing_{attempt}"
+        result = enskog.run(config, folder)
+        took = time.monotonic() - start
+        if took >= seconds:
+            return config, folder, result, took
+        config = {**config, "run": {**config["run"], "time": 2 * config["run"]["time"]}}
+    pytest.fail(f"a run of {config['run']['time']} time units still took under {seconds} s")
+
+
+def test_the_gil_is_released_while_running(tmp_path):
+    config, _, _, _ = _long_enough(tmp_path, 0.3)
     done = threading.Event()
     gaps = []
 
@@ -178,14 +194,12 @@ def test_the_gil_is_released_while_running(tmp_path):
         time.sleep(0.001)
     worker.join()
     duration = time.monotonic() - start
-    assert duration > 0.2, "the run was too short to tell"
     assert max(gaps) < 0.5 * duration
 
 
 def test_ctrl_c_stops_with_a_checkpoint_and_resume_finishes(tmp_path):
-    config = LONG
-    full = enskog.run(config, tmp_path / "full")
-    timer = threading.Timer(0.15, _thread.interrupt_main)  # as SIGINT would
+    config, full_dir, full, took = _long_enough(tmp_path, 0.5)
+    timer = threading.Timer(0.3 * took, _thread.interrupt_main)  # as SIGINT would
     timer.start()
     with pytest.raises(KeyboardInterrupt):
         enskog.run(config, tmp_path / "cut")
@@ -196,5 +210,5 @@ def test_ctrl_c_stops_with_a_checkpoint_and_resume_finishes(tmp_path):
     assert (tmp_path / "cut" / "checkpoint.bin").is_file()
     assert not (tmp_path / "cut" / "summary.json").exists()
     resumed = enskog.run(out_dir=tmp_path / "cut", resume=True)  # the next run is not interrupted
-    assert (tmp_path / "cut" / "timeseries.csv").read_bytes() == (tmp_path / "full" / "timeseries.csv").read_bytes()
+    assert (tmp_path / "cut" / "timeseries.csv").read_bytes() == (full_dir / "timeseries.csv").read_bytes()
     assert resumed.summary["y"] == full.summary["y"]

@@ -129,6 +129,21 @@ const std::vector<BadInput> cases = {
     {"TheoryMassNaN", nullptr, "theory conductivity --mass nan --out {out}", "--mass"},
     {"ReproduceUnknownStudy", nullptr, "reproduce nature2020 --out {out} --quiet", "study"},
     {"ReproduceSeedZero", nullptr, "reproduce ye2005 --seed 0 --out {out} --quiet", "--seed"},
+    // The allowed sections are all listed, [shear] among them.
+    {"UnknownSectionListsEveryAllowedOne", "[sytem]\nphi = 0.3\n", run_input, "[shear]"},
+    // JSON files of the wrong shape (read by export closure and units --summary).
+    {"ClosureRecommendedIsAString", "{\"closures\": [{\"recommended\": \"yes\"}]}",
+     "export closure {input} --format c --out {out}", "closure.recommended"},
+    {"ClosureNameIsANumber", "{\"closures\": [{\"recommended\": true, \"name\": 3}]}",
+     "export closure {input} --format c --out {out}", "closure.name"},
+    {"ClosureValidityPhiHoldsAString",
+     "{\"closures\": [{\"recommended\": true, \"name\": \"contacts_times_phi_polynomial\", \"coefficients\": [1.0], "
+     "\"bound_pair_fraction\": 0.1, \"material\": {\"diameter\": 5e-5, \"density\": 1500, \"cohesion_range\": 1e-9, "
+     "\"length_factor\": 1}, \"validity\": {\"phi\": [\"low\", 0.5]}}]}",
+     "export closure {input} --format c --out {out}", "closure.validity.phi"},
+    {"UnitsSummaryMeanIsAString", "{\"T\": {\"mean\": \"hot\"}}",
+     "units --diameter 5e-5 --density 1500 --granular-temperature 1e-5 --max-overlap 0.005 --summary {input} --out {out}",
+     "T.mean"},
 };
 // clang-format on
 

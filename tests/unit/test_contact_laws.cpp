@@ -32,7 +32,7 @@ TEST(SpringDashpot, DampingFollowsRestitution) {
 TEST(SpringDashpot, PaperCollisionTime) {
   // docs/theory.md, eq 15: K = 7e4 gives t_c ~= 0.0172 (about 170 steps of 1e-4).
   const double meff = units::mass / 2;
-  EXPECT_NEAR(SpringDashpot::from_restitution(7e4, 0.9, meff).collision_time(meff), 0.0172, 2e-4);
+  EXPECT_NEAR(SpringDashpot::from_restitution(7e4, 0.9, meff).collision_time(meff), 0.0172, 5e-5);  // the quoted digits
 }
 
 TEST(SpringDashpot, ClampRemovesTensileForce) {

@@ -4,12 +4,16 @@
 // and is quoted no viscosity.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
+#include <numbers>
 #include <string>
 
 #include "../test_support.hpp"
 #include "enskog/core/rng.hpp"
 #include "enskog/measure/shear_observer.hpp"
+#include "enskog/theory/radial_distribution.hpp"
+#include "enskog/theory/simple_shear.hpp"
 
 namespace enskog {
 namespace {
@@ -85,8 +89,17 @@ TEST(ShearObserver, AnUndrivenInelasticGasGetsTheSteadyTemperatureOfTheTheory) {
   const auto undriven = observe(0.5, 1.0, 64, 0.9, true);
   ASSERT_TRUE(undriven["shear"].contains("temperature_theory"));
   const auto& t = undriven["shear"]["temperature_theory"];
+  // The theories at this gas's state: the observer passes them phi, g0, e, G, d and m.
+  const System s = gas(0.5, 1.0, 1);
+  const double phi = static_cast<double>(s.particles.size()) * std::numbers::pi / 6.0 * std::pow(s.diameter, 3) /
+                     std::pow(s.box.length(), 3);
+  const double g0 = theory::carnahan_starling_g0(phi);
+  EXPECT_NEAR(t["lun1984"].get<double>(), theory::steady_shear_temperature_lun(phi, g0, 0.9, 0.05, s.diameter, s.mass),
+              1e-12 * t["lun1984"].get<double>());
+  EXPECT_NEAR(t["garzo_dufty1999"].get<double>(),
+              theory::steady_shear_temperature_garzo_dufty(phi, g0, 0.9, 0.05, s.diameter, s.mass),
+              1e-12 * t["garzo_dufty1999"].get<double>());
   EXPECT_GT(t["lun1984"].get<double>(), 0.0);
-  EXPECT_GT(t["garzo_dufty1999"].get<double>(), 0.0);
   EXPECT_DOUBLE_EQ(t["measured"].get<double>(), undriven["viscosity"]["temperature"].get<double>());
   // Driven, or elastic: the thermostat sets T, and no steady temperature is predicted.
   EXPECT_FALSE(observe(0.5, 1.0, 64, 0.9, false)["shear"].contains("temperature_theory"));

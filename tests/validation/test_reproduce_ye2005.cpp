@@ -276,8 +276,23 @@ TEST_F(QuickReproduction, Figs10To13CohesionChangesYSlightlyAndY3GrowsWithPhiAnd
   auto fig10 = read_series(dir_ / "data" / "fig10.csv");
   EXPECT_EQ(fig10.size(), 4U);
   for (const auto& [series, rows] : fig10) EXPECT_EQ(rows.size(), 8U) << series;
+  // Fig 10 on eq 30 (Ma-Ahmadi's g0, the reference table) in the fluid, phi <= 0.45:
+  // within 3 % (soft spheres at K = 7e4 sit 1.5-3 % below hard ones there, see
+  // reference/README.md) plus three of the point's standard errors. Not at e = 0.8,
+  // where rescaling feeds a collective flow and y falls below eq 30 (the report says so).
+  const enskog::testing::ReferenceTable kinetic("y_kinetic_theory.csv");
+  for (const auto& [series, column] : std::vector<std::pair<std::string, std::string>>{
+           {"e=1.00", "yKT_MA_e1.0"}, {"e=0.95", "yKT_MA_e0.95"}, {"e=0.90", "yKT_MA_e0.9"}}) {
+    for (const double phi : {0.1, 0.2, 0.3, 0.4, 0.45}) {
+      const double theory = kinetic.lookup("phi", phi, column);
+      const double y = at(fig10[series], phi, 1);
+      const double y_err = at(fig10[series], phi, 2);
+      EXPECT_NEAR(y / theory, 1.0, 0.03 + 3.0 * y_err / theory) << series << " phi = " << phi << ": " << y;
+    }
+  }
   auto fig11 = read_series(dir_ / "data" / "fig11.csv");
   for (const char* a : {"A=3e-12", "A=3e-10"}) {
+    ASSERT_EQ(fig11[a].size(), 8U) << a;
     for (const auto& row : fig11[a]) {
       const double base = at(fig11["A=0"], row[0], 1);
       const double sigma = std::hypot(row[2], at(fig11["A=0"], row[0], 2)) / base;

@@ -139,11 +139,12 @@ double number_at(const nlohmann::json& j, const std::string& key, const std::str
 }  // namespace
 
 CohesionClosure cohesion_closure_from_json(const nlohmann::json& entry) {
-  if (!entry.is_object() || entry.value("name", std::string()) != kContactClosureForm)
-    throw Error("closure.name", entry.is_object() ? entry.value("name", std::string("missing")) : entry.dump(),
+  const nlohmann::json* name = entry.is_object() && entry.contains("name") ? &entry.at("name") : nullptr;
+  if (name == nullptr || !name->is_string() || name->get<std::string>() != kContactClosureForm)
+    throw Error("closure.name", name != nullptr ? name->dump() : (entry.is_object() ? "missing" : entry.dump()),
                 fmt::format("must be \"{}\"", kContactClosureForm));
   if (!entry.contains("coefficients") || !entry.at("coefficients").is_array() || entry.at("coefficients").empty())
-    throw Error("closure.coefficients", entry.value("coefficients", nlohmann::json()).dump(),
+    throw Error("closure.coefficients", entry.contains("coefficients") ? entry.at("coefficients").dump() : "missing",
                 "must be a non-empty array of numbers");
   CohesionClosure closure;
   closure.coefficients.clear();
@@ -162,9 +163,12 @@ CohesionClosure cohesion_closure_from_json(const nlohmann::json& entry) {
     closure.fit.reduced_chi_squared = entry.at("reduced_chi_squared").get<double>();
   if (entry.contains("validity")) {
     const auto& v = entry.at("validity");
-    if (v.contains("phi") && v.at("phi").is_array() && v.at("phi").size() == 2) {
-      closure.phi_min = v.at("phi")[0].get<double>();
-      closure.phi_max = v.at("phi")[1].get<double>();
+    if (v.contains("phi")) {
+      const auto& phi = v.at("phi");
+      if (!phi.is_array() || phi.size() != 2 || !phi[0].is_number() || !phi[1].is_number())
+        throw Error("closure.validity.phi", phi.dump(), "must be two numbers, [phi_min, phi_max]");
+      closure.phi_min = phi[0].get<double>();
+      closure.phi_max = phi[1].get<double>();
     }
     if (v.contains("w_max") && v.at("w_max").is_number()) closure.w_max = v.at("w_max").get<double>();
     if (v.contains("s_max") && v.at("s_max").is_number()) closure.s_max = v.at("s_max").get<double>();

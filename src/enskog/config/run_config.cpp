@@ -109,7 +109,9 @@ class KeyReader {
     for (const auto& [section, node] : root_) {
       const std::string s(section.str());
       if (!sections_.contains(s)) {
-        throw Error("unknown section [" + s + "] (allowed: [system], [contact], [drive], [run], [measure])");
+        std::string allowed;
+        for (const auto& known : sections_) allowed += (allowed.empty() ? "[" : ", [") + known + "]";
+        throw Error("unknown section [" + s + "] (allowed: " + allowed + ")");
       }
       const auto* table = node.as_table();
       if (table == nullptr) throw Error(s, render(node), "must be a table [" + s + "]");

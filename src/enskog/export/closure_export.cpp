@@ -44,7 +44,10 @@ analysis::CohesionClosure recommended_closure(const nlohmann::json& closure_file
   const nlohmann::json* chosen = nullptr;
   int count = 0;
   for (const auto& entry : closure_file.at("closures")) {
-    if (entry.is_object() && entry.value("recommended", false)) {
+    if (!entry.is_object() || !entry.contains("recommended")) continue;
+    if (!entry.at("recommended").is_boolean())
+      throw Error("closure.recommended", entry.at("recommended").dump(), "must be true or false");
+    if (entry.at("recommended").get<bool>()) {
       chosen = &entry;
       ++count;
     }
