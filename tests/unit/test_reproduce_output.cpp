@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "../test_support.hpp"
+#include "enskog/core/error.hpp"
 #include "enskog/reproduce/plot.hpp"
 #include "enskog/reproduce/report.hpp"
 
@@ -49,6 +50,20 @@ TEST(ReproduceOutput, GnuplotScriptSelectsSeriesAndWritesBothFormats) {
   EXPECT_NE(script.find("(strcol(1) eq 'hard' ? $3 : 1/0) with lines"), std::string::npos) << script;
   EXPECT_NE(script.find("set title 'it''s a test'"), std::string::npos) << script;  // quotes escaped
   EXPECT_NE(script.find("set multiplot layout 1,2"), std::string::npos) << script;
+}
+
+TEST(ReproduceOutput, AnUnknownCurveStyleIsRefusedNotDrawnAsLines) {
+  Figure f;
+  f.number = 7;
+  Panel p;
+  p.curves.push_back(Curve{"data/fig07.csv", "soft", "", "errorbar", 2, 3, 4, 1});
+  f.panels = {p};
+  try {
+    (void)gnuplot_script(f);
+    FAIL() << "a typo in a curve style was drawn";
+  } catch (const enskog::Error& e) {
+    EXPECT_NE(std::string(e.what()).find("curve style"), std::string::npos) << e.what();
+  }
 }
 
 TEST(ReproduceOutput, GnuplotDrawsTheFigure) {

@@ -9,6 +9,7 @@
 #include "enskog/core/error.hpp"
 #include "enskog/theory/cohesive_virial.hpp"
 #include "enskog/theory/radial_distribution.hpp"
+#include "enskog/theory/transport.hpp"
 
 namespace enskog::analysis {
 
@@ -57,7 +58,7 @@ double CohesionClosure::solids_pressure(double phi, double temperature, double r
                                         double stiffness, double z0) const {
   // Not eq 30 plus y3: the spring cancels the contact part of y3 (theory/cohesive_virial.hpp).
   const double d = material.diameter;
-  const double n = phi / (std::numbers::pi * d * d * d / 6.0);
+  const double n = theory::number_density(phi, d);
   const auto parts = contact_model_parts(material, phi, hamaker, temperature, stiffness, z0, restitution);
   const double y_collisions = theory::inelastic_y(phi, theory::carnahan_starling_g0(phi), restitution) * parts.edge;
   return n * temperature * (1.0 + y_collisions + parts.tail * correction(coefficients, phi));

@@ -6,12 +6,12 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <numbers>
 #include <vector>
 
 #include "enskog/analysis/power_fit.hpp"
 #include "enskog/reproduce/cohesion_figures.hpp"
 #include "enskog/reproduce/plot.hpp"
+#include "enskog/theory/transport.hpp"
 
 namespace enskog::reproduce::detail {
 
@@ -168,7 +168,7 @@ FigureReport cohesion_closure(const CohesionContext& c, nlohmann::json& closure)
       if (!base.ok || phi > kFluidPhiMax + 1e-9) continue;
       const auto y_closure = [&](const CohesionRun& run) {
         const auto& q = run.point;
-        const double n = 6.0 * phi / (std::numbers::pi * std::pow(run.material.diameter, 3));
+        const double n = theory::number_density(phi, run.material.diameter);
         return recommended.solids_pressure(phi, q.temperature, q.restitution, q.hamaker, q.stiffness, q.z0) /
                    (n * q.temperature) -
                1.0;

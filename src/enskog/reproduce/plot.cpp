@@ -5,6 +5,9 @@
 #include <algorithm>
 #include <cstdlib>
 #include <iterator>
+#include <map>
+#include <string>
+#include <string_view>
 
 #include "enskog/core/error.hpp"
 #include "enskog/serial/atomic_file.hpp"
@@ -27,19 +30,22 @@ std::string plot_command(const Curve& c, int automatic_color) {
   const int color = (c.color > 0 ? c.color - 1 : automatic_color) % colors;
   const std::string select = fmt::format("(strcol(1) eq {} ? ${} : 1/0)", quote(c.series), c.y_column);
   std::string using_part = fmt::format("using {}:{}", c.x_column, select);
-  std::string with;
-  if (c.style == "errorbars") {
-    using_part += fmt::format(":{}", c.error_column);
-    with = fmt::format("with yerrorbars pt 7 ps 0.8 lc rgb '{}'", palette[color]);
-  } else if (c.style == "points") {
-    with = fmt::format("with points pt 7 ps 0.8 lc rgb '{}'", palette[color]);
-  } else if (c.style == "dashed") {
-    with = fmt::format("with lines lw 2 dt 2 lc rgb '{}'", palette[color]);
-  } else if (c.style == "linespoints") {
-    with = fmt::format("with linespoints lw 1.5 pt 7 ps 0.6 lc rgb '{}'", palette[color]);
-  } else {
-    with = fmt::format("with lines lw 2 lc rgb '{}'", palette[color]);
-  }
+  // Each style's gnuplot `with` ({} the colour), and whether it reads the error column.
+  struct Style {
+    const char* with;
+    bool errors;
+  };
+  static const std::map<std::string, Style, std::less<>> styles = {
+      {"lines", {"with lines lw 2 lc rgb '{}'", false}},
+      {"points", {"with points pt 7 ps 0.8 lc rgb '{}'", false}},
+      {"errorbars", {"with yerrorbars pt 7 ps 0.8 lc rgb '{}'", true}},
+      {"dashed", {"with lines lw 2 dt 2 lc rgb '{}'", false}},
+      {"linespoints", {"with linespoints lw 1.5 pt 7 ps 0.6 lc rgb '{}'", false}}};
+  const auto style = styles.find(c.style.empty() ? std::string_view("lines") : std::string_view(c.style));
+  if (style == styles.end())
+    throw Error("curve style", "\"" + c.style + "\"", "must be lines, points, errorbars, dashed or linespoints");
+  if (style->second.errors) using_part += fmt::format(":{}", c.error_column);
+  const std::string with = fmt::format(fmt::runtime(style->second.with), palette[color]);
   const std::string title = c.title.empty() ? "notitle" : "title " + quote(c.title);
   return fmt::format("{} {} {} {}", quote(c.file), using_part, with, title);
 }

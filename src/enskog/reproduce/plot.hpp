@@ -29,7 +29,7 @@ struct Curve {
   std::string file;    // relative to the report directory, e.g. data/fig03.csv
   std::string series;  // the value of the series column to plot
   std::string title;   // legend; empty: none
-  std::string style;   // "points", "errorbars" (x, y, y_err), "lines", "dashed", "linespoints"
+  std::string style;   // "points", "errorbars" (x, y, y_err), "lines" (or empty), "dashed", "linespoints"
   int x_column = 2;    // 1-based gnuplot columns: series is 1
   int y_column = 3;
   int error_column = 4;

@@ -85,7 +85,7 @@ ReproduceResult run_study(const ReproduceOptions& options, const StudyPlan& plan
   require_gnuplot();
   const auto start = std::chrono::steady_clock::now();
   const std::string started = now_text();
-  if (options.seed < 1) throw Error("reproduce: seed " + std::to_string(options.seed) + " is out of range (>= 1)");
+  if (options.seed < 1) throw Error("--seed", std::to_string(options.seed), "must be >= 1");
   const SweepSpec spec =
       make_sweep(plan.sweep_name, toml::table{}, with_study_seed(plan.points, options.seed), options.parallel);
   const SweepResult sweep = run_study_sweep(spec, options);

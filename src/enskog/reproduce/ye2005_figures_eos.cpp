@@ -10,6 +10,7 @@
 #include "enskog/contact/hamaker.hpp"
 #include "enskog/core/units.hpp"
 #include "enskog/reproduce/ye2005_figures.hpp"
+#include "enskog/theory/radial_distribution.hpp"
 #include "enskog/theory/solid_eos.hpp"
 
 namespace enskog::reproduce::detail {
@@ -185,13 +186,13 @@ FigureReport figure4(const Context& c) {
       const double ratio = y.mean / elastic.mean;
       const double err = e == 1.0 ? 0.0 : ratio * std::hypot(y.err / y.mean, elastic.err / elastic.mean);
       table.add(models[m], {e, ratio, err, y.mean, y.err});
-      const double dev = ratio / (0.5 * (1.0 + e)) - 1.0;
+      const double dev = ratio / theory::inelastic_y_ratio(e) - 1.0;
       worst[m] = std::max(worst[m], std::abs(dev));
-      if (e < 1.0) checks[m].add(dev, err / (0.5 * (1.0 + e)));
+      if (e < 1.0) checks[m].add(dev, err / theory::inelastic_y_ratio(e));
       if (e < 1.0) evidence[m] += fmt::format("e = {:.2f}: {:.4f} ± {:.4f} ({}); ", e, ratio, err, pct(dev));
     }
   }
-  for (int k = 0; k <= 20; ++k) theory.add("eq30", {0.8 + 0.01 * k, 0.5 * (1.8 + 0.01 * k)});
+  for (int k = 0; k <= 20; ++k) theory.add("eq30", {0.8 + 0.01 * k, theory::inelastic_y_ratio(0.8 + 0.01 * k)});
   table.write(c.dir / file);
   theory.write(c.dir / theory_file);
   Panel p{"y(e) / y(e = 1) at phi = 0.05",

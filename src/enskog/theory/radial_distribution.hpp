@@ -40,5 +40,7 @@ double carnahan_starling_y(double phi);
 // Kinetic theory: y1 = 4 phi g0 (eqs 3-4, elastic) and y2 = 2 (1 + e) phi g0 (eqs 7-8, 30).
 inline double enskog_y(double phi, double g0) { return 4.0 * phi * g0; }
 inline double inelastic_y(double phi, double g0, double restitution) { return 2.0 * (1.0 + restitution) * phi * g0; }
+// Their ratio y2 / y1 = (1 + e) / 2, whatever phi and g0 (eq 30 against eq 4).
+inline double inelastic_y_ratio(double restitution) { return 0.5 * (1.0 + restitution); }
 
 }  // namespace enskog::theory
