@@ -10,13 +10,14 @@
 // scatter a quarter of a run's) is held within 1 % of the target where the paper drives
 // by random acceleration (phi >= 0.45), four of its standard errors, and within 2.5 %
 // at phi = 0.3; each run within four of a run's scatter or more (10 % at phi = 0.3, 5 %
-// at 0.45 and 0.54: a 5 % bound at 0.3, 2.1 scatters, would fail one of sixteen seeds
-// about every other time the last bits change). Four seeds were too few: a change in
-// the last bits of the kicks moved their mean at 0.45 from 1.005 to 0.988. A run's amplitude moves
-// while measuring by 1.7 % (sd over sixteen seeds) at phi = 0.3, by 1.0 % and 1.2 % at
-// 0.45 (192 runs with these settings of 1026131 and of the build with the AVX-512
-// kernels, whose last bits differ; their mean T 0.9978 and 0.9991 +- 0.0007) and 0.5 %
-// at 0.54 (48 runs of each): the bounds are four of those and more.
+// at 0.45 and 0.54; a 5 % bound at 0.3 is 2.1 scatters, which for a Gaussian spread
+// fails one of sixteen seeds with odds near one half whenever the last bits change).
+// Four seeds were too few: a change in the last bits of the kicks moved their mean at
+// 0.45 from 1.005 to 0.988. A run's amplitude moves while measuring by 1.7 % (sd over
+// sixteen seeds) at phi = 0.3, by 1.0 % and 1.2 % at 0.45 (192 runs with these settings
+// of 1026131 and of the build with the AVX-512 kernels, whose last bits differ; their
+// mean T 0.9978 and 0.9991 +- 0.0007) and 0.5 % at 0.54 (48 runs of each): the bounds
+// are four of those and more.
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -4,8 +4,8 @@
 // same offset for every array of one size, or 4016 bytes apart at N = 500). The same
 // index of different arrays then falls on different cache sets and page offsets, which
 // the core's check of loads against pending stores compares (the drift loop's and the
-// step's figures: docs/performance-history.md). reorder_particles writes back in place, so the
-// arrays keep their offsets.
+// step's figures: docs/performance-history.md). reorder_particles writes back in place,
+// so the arrays keep their offsets.
 #pragma once
 
 #include <atomic>
